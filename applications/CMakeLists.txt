@@ -1,0 +1,8 @@
+add_executable(mpsFoam solvers/mpsFoam/mpsFoam.cpp)
+target_link_libraries(mpsFoam PRIVATE MPS)
+
+add_executable(createParticles utilities/createParticles/createParticles.cpp)
+target_link_libraries(createParticles PRIVATE MPS)
+
+add_executable(mpsToVTK utilities/mpsToVTK/mpsToVTK.cpp)
+target_link_libraries(mpsToVTK PRIVATE MPS)

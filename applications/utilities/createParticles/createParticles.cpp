@@ -1,0 +1,49 @@
+// createParticles: reads system/createParticlesDict and writes the initial particles to 0/.
+
+#include "core/ArgList.hpp"
+#include "core/Error.hpp"
+#include "io/Case.hpp"
+#include "io/TimeDirectory.hpp"
+#include "particles/ParticleGenerator.hpp"
+#include "solver/Solver.hpp"
+
+#include <filesystem>
+#include <iostream>
+
+int main(int argc, char* argv[])
+{
+    return mps::runGuarded([&] {
+        mps::ArgList args("createParticles",
+                          "Create the initial particles of a case from system/createParticlesDict "
+                          "and write them to the 0 directory.");
+        if (!args.parse(argc, argv)) return 0;
+        mps::printBanner(args);
+
+        const mps::io::Case caseDir(args.casePath());
+        const mps::solver::PhysicalProperties properties =
+            mps::solver::readPhysicalProperties(caseDir);
+        const mps::io::Dictionary dict = caseDir.readDict("system/createParticlesDict");
+
+        std::cout << "Creating particles with L0 = " << properties.L0 << " m in "
+                  << properties.dimension << "-D\n";
+        const mps::ParticleSet particles = mps::generateParticles(
+            dict, properties.L0, properties.dimension, properties.rho, properties.g, std::cout);
+
+        std::cout << "Particles: " << particles.count(mps::ParticleType::fluid) << " fluid, "
+                  << particles.count(mps::ParticleType::wall) << " wall, "
+                  << particles.count(mps::ParticleType::dummy) << " dummy, " << particles.size()
+                  << " in all\n";
+
+        auto format = mps::io::WriteFormat::ascii;
+        if (caseDir.exists("system/controlDict"))
+        {
+            const auto control = caseDir.readDict("system/controlDict");
+            if (control.getWordOrDefault("writeFormat", {"ascii", "binary"}, "ascii") == "binary")
+                format = mps::io::WriteFormat::binary;
+        }
+        std::cout << "Writing 0" << std::endl;
+        mps::io::writeTimeDirectory(caseDir.root(), "0", particles, {0, 0, 0}, format, 8);
+        std::cout << "\nEnd\n" << std::endl;
+        return 0;
+    });
+}

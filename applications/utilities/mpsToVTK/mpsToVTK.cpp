@@ -1,0 +1,46 @@
+// mpsToVTK: converts the time directories of a case to VTK/ (.vtp per time, .pvd series),
+// as foamToVTK does for a mesh case.
+
+#include "core/ArgList.hpp"
+#include "core/Error.hpp"
+#include "io/Case.hpp"
+#include "io/Time.hpp"
+#include "io/TimeDirectory.hpp"
+#include "io/VTKWriter.hpp"
+
+#include <iostream>
+#include <limits>
+
+int main(int argc, char* argv[])
+{
+    return mps::runGuarded([&] {
+        mps::ArgList args("mpsToVTK", "Write the particles of each time directory as VTK PolyData "
+                                      "(.vtp) with a ParaView collection (.pvd).");
+        args.addOption("latestTime", "", "Convert the latest time only");
+        args.addOption("time", "time", "Convert this time only");
+        if (!args.parse(argc, argv)) return 0;
+        mps::printBanner(args);
+
+        const mps::io::Case caseDir(args.casePath());
+        auto times = mps::io::Time::listTimes(caseDir.root());
+        if (times.empty()) throw mps::FatalError("no time directories in " + caseDir.root().string());
+        if (args.found("latestTime")) times = {times.back()};
+        if (args.found("time"))
+        {
+            const std::string wanted = args.value("time");
+            std::erase_if(times, [&](const auto& t) { return t.name != wanted; });
+            if (times.empty()) throw mps::FatalError("time " + wanted + " not found");
+        }
+        mps::io::VTKWriter writer(caseDir.root(), std::numeric_limits<double>::max());
+        for (const auto& t : times)
+        {
+            const mps::ParticleSet particles = mps::io::readTimeDirectory(caseDir.root(), t.name);
+            const auto state = mps::io::readTimeState(caseDir.root(), t.name, t.value);
+            std::cout << "Time: " << t.name << "  (" << particles.size() << " particles)"
+                      << std::endl;
+            writer.write(particles, t.value, state.index);
+        }
+        std::cout << "Wrote " << writer.pvdPath().string() << "\n\nEnd\n" << std::endl;
+        return 0;
+    });
+}

@@ -1,0 +1,64 @@
+#include "collision/CollisionWu2014.hpp"
+
+#include <iostream>
+
+namespace mps::collision {
+
+CollisionWu2014::CollisionWu2014(scalar alpha, scalar beta, scalar L0)
+    : alpha_(alpha), contactDistance_(beta * L0)
+{
+}
+
+void CollisionWu2014::collide(ParticleSet& particles, const NeighbourList& list, scalar dt)
+{
+    const std::size_t size = particles.size();
+    change_.assign(size, Vector::Zero());
+    const scalar contact2 = contactDistance_ * contactDistance_;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < size; ++i)
+    {
+        if (!particles.isFluid(i)) continue;
+        const Vector& ri = particles.position[i];
+        const Vector& vi = particles.velocity[i];
+        Vector dv = Vector::Zero();
+        for (std::size_t k = list.begin(i); k < list.end(i); ++k)
+        {
+            const int j = list.index[k];
+            if (particles.type[j] == ParticleType::inactive) continue;
+            const Vector rij = particles.position[j] - ri;
+            const scalar d2 = rij.squaredNorm();
+            if (d2 >= contact2 || d2 == 0) continue;
+            const Vector normal = rij / std::sqrt(d2);
+            const bool movable = particles.isFluid(j);
+            const Vector vj = movable ? particles.velocity[j] : Vector::Zero();
+            const scalar approach = (vi - vj).dot(normal);
+            if (approach <= 0) continue;
+            const scalar share = movable ? 0.5 : 1.0;
+            dv -= share * (1 + alpha_) * approach * normal;
+        }
+        change_[i] = dv;
+    }
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < size; ++i)
+    {
+        particles.velocity[i] += change_[i];
+        particles.position[i] += dt * change_[i];
+    }
+}
+
+std::unique_ptr<CollisionModel> CollisionModel::New(const io::Dictionary& dict, scalar L0)
+{
+    dict.checkKeywords({"model", "Wu2014Coeffs"});
+    const word model = dict.getWordOrDefault("model", {"none", "Wu2014"}, "none");
+    std::cout << "Selecting collision model " << model << std::endl;
+    if (model == "none") return std::make_unique<NoCollision>();
+    const io::Dictionary coeffs = dict.subDictOrEmpty("Wu2014Coeffs");
+    coeffs.checkKeywords({"alpha", "beta"});
+    const scalar alpha = coeffs.getOrDefault<scalar>("alpha", 0.2);
+    const scalar beta = coeffs.getOrDefault<scalar>("beta", 0.99);
+    std::cout << "    alpha " << alpha << ", beta " << beta << " (contact at beta L0)"
+              << std::endl;
+    return std::make_unique<CollisionWu2014>(alpha, beta, L0);
+}
+
+} // namespace mps::collision

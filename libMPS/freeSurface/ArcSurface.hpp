@@ -1,0 +1,34 @@
+#pragma once
+// Free surface by the arc method [Koh, Gao & Luo 2012; Wu et al. 2014 §4.1, Tab. 1, Fig. 3].
+// Each particle carries a circle of radius R. A neighbour at distance d < 2R covers the arc of
+// that circle centred on the direction to it, of half-width arccos(d / 2R). A particle is inner
+// only if the arcs of all its neighbours (wall and dummy included) cover 0..2pi with no gap
+// wider than the tolerance; otherwise it is on the free surface. 2-D only.
+
+#include "freeSurface/FreeSurfaceDetector.hpp"
+
+#include <utility>
+
+namespace mps::freeSurface {
+
+/// An arc [start, end] in radians; end may exceed 2pi (it wraps).
+using Arc = std::pair<scalar, scalar>;
+
+/// True if the union of arcs covers the whole circle, ignoring gaps up to tolerance radians.
+bool coversCircle(std::vector<Arc> arcs, scalar tolerance);
+
+/// The arc method; radius R and the gap tolerance are options (docs/method.md).
+class ArcSurface : public FreeSurfaceDetector
+{
+public:
+    ArcSurface(scalar radius, scalar gapTolerance) : radius_(radius), tolerance_(gapTolerance) {}
+    word name() const override { return "arc"; }
+    void detect(const ParticleSet& particles, const NeighbourList& list, const scalarField& n,
+                std::vector<std::uint8_t>& surface) const override;
+
+private:
+    scalar radius_;
+    scalar tolerance_;
+};
+
+} // namespace mps::freeSurface

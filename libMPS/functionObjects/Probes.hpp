@@ -1,0 +1,35 @@
+#pragma once
+// Point probes of pressure and velocity. The value at a probe x is the weighted mean over the
+// fluid and wall particles within radius R of x:
+//   phi(x) = sum_j w(|r_j - x|) phi_j / sum_j w(|r_j - x|),   w(r) = 1 - r/R
+// (bounded at r = 0, unlike re/r - 1). With no particle in reach the probe reads 0 (dry).
+// R defaults to the number-density effective radius. Output in OpenFOAM's probes format:
+// postProcessing/<name>/<startTime>/<field>.
+
+#include "functionObjects/FunctionObject.hpp"
+
+#include <fstream>
+
+namespace mps::functionObjects {
+
+/// probes { type probes; fields (p U); probeLocations ((x y z) ...); radius 2.1; }
+class Probes : public FunctionObject
+{
+public:
+    Probes(const word& name, const io::Dictionary& dict, const RunInfo& run);
+
+    /// The kernel-weighted pressure and velocity at x.
+    static std::pair<scalar, Vector> sample(const ParticleSet& particles, const Vector& x,
+                                            scalar radius);
+
+protected:
+    void write(const ParticleSet& particles) override;
+
+private:
+    std::vector<Vector> locations_;
+    std::vector<word> fields_;
+    scalar radius_;
+    std::vector<std::unique_ptr<std::ofstream>> files_;
+};
+
+} // namespace mps::functionObjects

@@ -1,0 +1,29 @@
+#include "io/Case.hpp"
+
+#include "core/Error.hpp"
+
+#include <cstdlib>
+
+namespace mps::io {
+
+namespace fs = std::filesystem;
+
+Case::Case(const fs::path& root) : root_(fs::absolute(root).lexically_normal())
+{
+    if (!fs::is_directory(root_))
+        throw FatalError("case directory \"" + root_.string() + "\" does not exist");
+    setenv("FOAM_CASE", root_.c_str(), 1);
+}
+
+Dictionary Case::readDict(const std::string& relative) const
+{
+    const fs::path p = path(relative);
+    if (!fs::is_regular_file(p))
+        throw FatalError("cannot find file \"" + relative + "\" in case \"" + root_.string() +
+                         "\"");
+    return Dictionary::read(p, relative);
+}
+
+bool Case::exists(const std::string& relative) const { return fs::exists(path(relative)); }
+
+} // namespace mps::io

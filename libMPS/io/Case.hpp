@@ -1,0 +1,31 @@
+#pragma once
+// A case directory: constant/, system/, time directories; reads its dictionaries by name.
+
+#include "io/Dictionary.hpp"
+
+#include <filesystem>
+#include <string>
+
+namespace mps::io {
+
+/// Locates a case's files and reads its dictionaries with names relative to the case
+/// ("system/controlDict"), which is how errors refer to them.
+class Case
+{
+public:
+    /// Checks that the directory exists and sets FOAM_CASE for #include "$FOAM_CASE/...".
+    explicit Case(const std::filesystem::path& root);
+
+    const std::filesystem::path& root() const { return root_; }
+    std::string name() const { return root_.filename().string(); }
+    std::filesystem::path path(const std::string& relative) const { return root_ / relative; }
+
+    /// Read "system/<name>" or "constant/<name>": a missing file is a FatalError naming it.
+    Dictionary readDict(const std::string& relative) const;
+    bool exists(const std::string& relative) const;
+
+private:
+    std::filesystem::path root_;
+};
+
+} // namespace mps::io

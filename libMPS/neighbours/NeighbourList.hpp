@@ -1,0 +1,24 @@
+#pragma once
+// Neighbour pairs in compressed rows: the neighbours of particle i are
+// index[offset[i] .. offset[i+1]), with their distances.
+
+#include "core/Types.hpp"
+
+#include <vector>
+
+namespace mps {
+
+/// For each particle, the particles within the search radius and how far they are.
+struct NeighbourList
+{
+    std::vector<std::size_t> offset; ///< size n+1
+    std::vector<int> index;          ///< neighbour j of each pair
+    std::vector<scalar> distance;    ///< |r_j - r_i| of each pair
+    scalar radius = 0;               ///< the search radius they were found with
+
+    std::size_t begin(std::size_t i) const { return offset[i]; }
+    std::size_t end(std::size_t i) const { return offset[i + 1]; }
+    std::size_t pairs() const { return index.size(); }
+};
+
+} // namespace mps

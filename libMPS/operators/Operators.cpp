@@ -1,0 +1,94 @@
+#include "operators/Operators.hpp"
+
+#include <algorithm>
+
+namespace mps::operators {
+
+void numberDensity(const ParticleSet& particles, const NeighbourList& list,
+                   const std::vector<scalar>& w, scalarField& n)
+{
+    const std::size_t size = particles.size();
+    n.resize(size);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < size; ++i)
+    {
+        scalar sum = 0;
+        for (std::size_t k = list.begin(i); k < list.end(i); ++k) sum += w[k];
+        n[i] = sum;
+    }
+}
+
+void gradient(const ParticleSet& particles, const NeighbourList& list,
+              const std::vector<scalar>& w, const scalarField& phi, scalar n0, int dimension,
+              vectorField& grad)
+{
+    const std::size_t size = particles.size();
+    grad.resize(size);
+    const scalar coefficient = dimension / n0;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < size; ++i)
+    {
+        grad[i].setZero();
+        if (!particles.isFluid(i)) continue;
+        scalar phiHat = phi[i];
+        for (std::size_t k = list.begin(i); k < list.end(i); ++k)
+        {
+            const int j = list.index[k];
+            if (w[k] > 0 && particles.hasPressure(j)) phiHat = std::min(phiHat, phi[j]);
+        }
+        Vector sum = Vector::Zero();
+        for (std::size_t k = list.begin(i); k < list.end(i); ++k)
+        {
+            const int j = list.index[k];
+            if (w[k] <= 0 || !particles.hasPressure(j)) continue;
+            const Vector rij = particles.position[j] - particles.position[i];
+            const scalar r2 = list.distance[k] * list.distance[k];
+            sum += (phi[j] - phiHat) * w[k] / r2 * rij;
+        }
+        grad[i] = coefficient * sum;
+    }
+}
+
+void laplacian(const ParticleSet& particles, const NeighbourList& list,
+               const std::vector<scalar>& w, const scalarField& phi, scalar n0, scalar lambda,
+               int dimension, scalarField& lap)
+{
+    const std::size_t size = particles.size();
+    lap.resize(size);
+    const scalar coefficient = 2.0 * dimension / (lambda * n0);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < size; ++i)
+    {
+        scalar sum = 0;
+        if (particles.hasPressure(i))
+            for (std::size_t k = list.begin(i); k < list.end(i); ++k)
+            {
+                const int j = list.index[k];
+                if (particles.hasPressure(j)) sum += (phi[j] - phi[i]) * w[k];
+            }
+        lap[i] = coefficient * sum;
+    }
+}
+
+void laplacian(const ParticleSet& particles, const NeighbourList& list,
+               const std::vector<scalar>& w, const vectorField& phi, scalar n0, scalar lambda,
+               int dimension, vectorField& lap)
+{
+    const std::size_t size = particles.size();
+    lap.resize(size);
+    const scalar coefficient = 2.0 * dimension / (lambda * n0);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < size; ++i)
+    {
+        Vector sum = Vector::Zero();
+        if (particles.isFluid(i))
+            for (std::size_t k = list.begin(i); k < list.end(i); ++k)
+            {
+                const int j = list.index[k];
+                if (particles.hasPressure(j)) sum += (phi[j] - phi[i]) * w[k];
+            }
+        lap[i] = coefficient * sum;
+    }
+}
+
+} // namespace mps::operators

@@ -1,0 +1,36 @@
+#pragma once
+// The MPS particle-interaction models [Wu et al. 2014, §3.1], on a neighbour list with its
+// pair weights. Sums run over neighbours j of i; gradient and Laplacian take fluid and wall
+// neighbours only (dummy particles count towards number density alone).
+//   <n>_i        = sum_j w_ij                                                       (eq. 8)
+//   <grad phi>_i = d/n0 sum_j (phi_j - phihat_i) (r_j - r_i)/|r_j - r_i|^2 w_ij     (eq. 9)
+//                  phihat_i = min(phi_i, phi_j) over those neighbours
+//   <lap phi>_i  = 2d/(lambda n0) sum_j (phi_j - phi_i) w_ij                        (eq. 10)
+// Eq. 10 is printed with a minus sign and n in place of n0; the form above is Koshizuka &
+// Oka's (1996), which the paper cites (see docs/method.md).
+
+#include "kernel/Kernel.hpp"
+#include "particles/ParticleSet.hpp"
+
+namespace mps::operators {
+
+/// eq. (8) for every fluid and wall particle; dummy particles get 0.
+void numberDensity(const ParticleSet& particles, const NeighbourList& list,
+                   const std::vector<scalar>& w, scalarField& n);
+
+/// eq. (9) with phihat the neighbourhood minimum, for every fluid particle.
+void gradient(const ParticleSet& particles, const NeighbourList& list,
+              const std::vector<scalar>& w, const scalarField& phi, scalar n0, int dimension,
+              vectorField& grad);
+
+/// eq. (10) of a scalar field, for every fluid and wall particle.
+void laplacian(const ParticleSet& particles, const NeighbourList& list,
+               const std::vector<scalar>& w, const scalarField& phi, scalar n0, scalar lambda,
+               int dimension, scalarField& lap);
+
+/// eq. (10) of a vector field (the viscous term), for every fluid particle.
+void laplacian(const ParticleSet& particles, const NeighbourList& list,
+               const std::vector<scalar>& w, const vectorField& phi, scalar n0, scalar lambda,
+               int dimension, vectorField& lap);
+
+} // namespace mps::operators

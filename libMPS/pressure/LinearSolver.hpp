@@ -1,0 +1,41 @@
+#pragma once
+// Linear solvers for the pressure Poisson equation, chosen by name in system/mpsSolution:
+//   PCG      Eigen's conjugate gradient, preconditioner DIC (incomplete Cholesky) or diagonal
+//   CHOLMOD  SuiteSparse's sparse Cholesky factorisation (through Eigen's CholmodSupport)
+
+#include "core/Types.hpp"
+#include "io/Dictionary.hpp"
+
+#include <Eigen/Sparse>
+#include <memory>
+
+namespace mps::pressure {
+
+using SparseMatrix = Eigen::SparseMatrix<scalar, Eigen::RowMajor>;
+using VectorX = Eigen::VectorXd;
+
+/// What one solve did, logged as OpenFOAM does.
+struct SolverPerformance
+{
+    word solverName;
+    scalar initialResidual = 0;
+    scalar finalResidual = 0;
+    label iterations = 0;
+    bool converged = true;
+};
+
+/// Solves A x = b for symmetric positive definite A; x holds the initial guess on entry.
+class LinearSolver
+{
+public:
+    virtual ~LinearSolver() = default;
+    virtual SolverPerformance solve(const SparseMatrix& A, const VectorX& b, VectorX& x) = 0;
+
+    /// Select from the pressure { solver ...; } dictionary.
+    static std::unique_ptr<LinearSolver> New(const io::Dictionary& dict);
+};
+
+/// Normalised residual |b - A x| / |b| (1 when b = 0 and x != 0 solves nothing).
+scalar normalisedResidual(const SparseMatrix& A, const VectorX& b, const VectorX& x);
+
+} // namespace mps::pressure

@@ -1,0 +1,62 @@
+#pragma once
+// The pressure Poisson equation [Wu et al. 2014, eq. 4] discretised with the Laplacian model
+// (eq. 10), one row per fluid or wall particle not on the free surface:
+//   2d/(lambda n0) sum_j w_ij (p_i - p_j) = gamma rho/dt^2 (n*_i - n0)/n0
+// gamma is a relaxation coefficient of the source (1 in the paper; below 1 it damps the
+// step-to-step pressure oscillation, as in Koshizuka's MPS codes; docs/method.md).
+// j runs over fluid and wall neighbours; surface neighbours have p_j = 0 (Dirichlet), so they
+// add to the diagonal only. The matrix is symmetric and, once every connected block of
+// unknowns touches a Dirichlet particle, positive definite.
+// Floating blocks (a droplet or an enclosed pocket with no surface particle) would make it
+// singular: in each such block the particle of lowest number density is set to p = 0
+// (docs/method.md).
+
+#include "kernel/Kernel.hpp"
+#include "particles/ParticleSet.hpp"
+#include "pressure/LinearSolver.hpp"
+
+namespace mps::pressure {
+
+/// Assembles and solves the PPE; the Solver owns it, the linear solver is borrowed.
+class PressureEquation
+{
+public:
+    PressureEquation(const kernel::Kernel& kernel, scalar rho, scalar relaxation,
+                     bool clampNegative, LinearSolver& solver);
+
+    /// Solve for p with the number density and surface flags in particles; writes
+    /// particles.pressure (0 on the surface and on dummy particles).
+    SolverPerformance solve(ParticleSet& particles, const NeighbourList& list,
+                            const kernel::PairWeights& weights, scalar dt);
+
+    /// The matrix and right-hand side of the last solve (for tests and diagnostics).
+    const SparseMatrix& matrix() const { return A_; }
+    const VectorX& source() const { return b_; }
+    /// Particle of each matrix row.
+    const std::vector<int>& particleOfRow() const { return particleOfRow_; }
+    /// Floating blocks pinned in the last solve.
+    label pinnedBlocks() const { return pinnedBlocks_; }
+
+private:
+    void numberUnknowns(const ParticleSet& particles, const NeighbourList& list,
+                        const std::vector<scalar>& w);
+    void assemble(const ParticleSet& particles, const NeighbourList& list,
+                  const kernel::PairWeights& weights, scalar dt);
+
+    const kernel::Kernel& kernel_;
+    scalar rho_;
+    scalar relaxation_;
+    bool clampNegative_;
+    LinearSolver& solver_;
+
+    std::vector<int> row_;
+    std::vector<int> particleOfRow_;
+    std::vector<std::uint8_t> dirichlet_;
+    label pinnedBlocks_ = 0;
+    SparseMatrix A_;
+    VectorX b_;
+    VectorX x_;
+    std::vector<Eigen::Triplet<scalar>> triplets_;
+};
+
+} // namespace mps::pressure

@@ -1,0 +1,101 @@
+#pragma once
+// The MPS solver: the prediction-correction step of Wu, Tan & Xing 2014, §2-4, with every
+// model chosen once from the case's dictionaries before the time loop.
+//
+// One step, as in the paper:
+//   findNeighbours        cell list at r^n
+//   predict               v* = v^n + dt (g + nu lap v^n + f_wall), r* = r^n + dt v*  (eqs. 2, 3, 16)
+//   collide               collision model on v*, r*                                  (§4.2)
+//   findNeighbours        cell list at r*
+//   computeNumberDensity  n*                                                         (eq. 8)
+//   detectFreeSurface     numberDensity (eq. 15) or arc (§4.1)
+//   solvePressure         PPE for p^{n+1}                                            (eq. 4)
+//   correct               v^{n+1} = v* - dt/rho grad p^{n+1}, r^{n+1}                (eqs. 5, 6)
+//   removeEscaped         particles leaving the domain are deactivated
+
+#include "boundaries/WallRepulsion.hpp"
+#include "collision/CollisionModel.hpp"
+#include "freeSurface/FreeSurfaceDetector.hpp"
+#include "io/Case.hpp"
+#include "kernel/Kernel.hpp"
+#include "neighbours/CellList.hpp"
+#include "particles/ParticleSet.hpp"
+#include "pressure/LinearSolver.hpp"
+#include "pressure/PressureEquation.hpp"
+#include "solver/PhaseTimer.hpp"
+
+#include <memory>
+
+namespace mps::solver {
+
+/// Physical constants and spacing read from constant/.
+struct PhysicalProperties
+{
+    scalar rho = 1000;
+    scalar nu = 1e-6;
+    Vector g = Vector(0, -9.81, 0);
+    scalar L0 = 0;
+    int dimension = 2;
+};
+
+/// Read constant/transportProperties, constant/g and constant/particleProperties.
+PhysicalProperties readPhysicalProperties(const io::Case& caseDir);
+
+/// Build the kernel from system/mpsSchemes (weight function, effective radii in L0).
+kernel::Kernel readKernel(const io::Dictionary& mpsSchemes, scalar L0, int dimension);
+
+/// Owns the particles and every model; advances them one step at a time.
+class Solver
+{
+public:
+    Solver(const io::Case& caseDir, ParticleSet particles);
+
+    /// Advance the particles by dt.
+    void step(scalar dt);
+
+    /// The largest stable step under eqs. (12)-(14) at maxCo.
+    scalar stableDeltaT(scalar maxCo) const;
+    scalar maxFluidSpeed() const;
+
+    const ParticleSet& particles() const { return particles_; }
+    const PhysicalProperties& properties() const { return properties_; }
+    const kernel::Kernel& kernel() const { return kernel_; }
+    const pressure::SolverPerformance& lastSolve() const { return lastSolve_; }
+    label escapedParticles() const { return escaped_; }
+    const PhaseTimer& timer() const { return timer_; }
+
+private:
+    // The verbs of one step
+    void findNeighbours();
+    void predict(scalar dt);
+    void collide(scalar dt);
+    void computeNumberDensity();
+    void detectFreeSurface();
+    void solvePressure(scalar dt);
+    void correct(scalar dt);
+    void removeEscaped();
+    void checkSolution(scalar dt) const;
+
+    PhysicalProperties properties_;
+    ParticleSet particles_;
+    kernel::Kernel kernel_;
+    CellList cellList_;
+    NeighbourList neighbours_;
+    kernel::PairWeights weights_;
+    std::unique_ptr<freeSurface::FreeSurfaceDetector> freeSurface_;
+    std::unique_ptr<collision::CollisionModel> collision_;
+    std::unique_ptr<pressure::LinearSolver> linearSolver_;
+    std::unique_ptr<pressure::PressureEquation> pressureEquation_;
+    std::unique_ptr<boundaries::WallRepulsion> wallRepulsion_;
+    /// Eq. (6) as printed, or r^{n+1} = r* + dt (v^{n+1} - v*); chosen in the constructor.
+    void (*positionUpdate_)(ParticleSet&, const vectorField& rOld, const vectorField& vOld,
+                            const vectorField& vStar, scalar dt) = nullptr;
+
+    Vector domainMin_, domainMax_;
+    vectorField positionOld_, velocityOld_, velocityStar_, work_;
+    pressure::SolverPerformance lastSolve_;
+    label escaped_ = 0;
+    PhaseTimer timer_;
+};
+
+} // namespace mps::solver

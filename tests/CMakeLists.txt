@@ -1,0 +1,37 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit tests: one executable per module, labelled "unit".
+function(mps_unit_test name)
+    add_executable(${name} ${ARGN})
+    target_link_libraries(${name} PRIVATE MPS GTest::gtest_main)
+    target_compile_definitions(${name} PRIVATE MPS_TEST_TMP="${CMAKE_BINARY_DIR}/testTmp")
+    gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+endfunction()
+
+mps_unit_test(testDictionary unit/io/DictionaryTest.cpp)
+mps_unit_test(testFieldIO unit/io/FieldIOTest.cpp unit/io/TimeTest.cpp)
+mps_unit_test(testVTKWriter unit/io/VTKWriterTest.cpp)
+target_link_libraries(testVTKWriter PRIVATE ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS testVTKWriter MODULES ${VTK_LIBRARIES})
+mps_unit_test(testParticleGenerator unit/particles/ParticleGeneratorTest.cpp)
+mps_unit_test(testKernel unit/kernel/KernelTest.cpp)
+mps_unit_test(testCellList unit/neighbours/CellListTest.cpp)
+mps_unit_test(testOperators unit/operators/OperatorsTest.cpp)
+mps_unit_test(testPressure unit/pressure/PressureEquationTest.cpp)
+mps_unit_test(testFreeSurface unit/freeSurface/FreeSurfaceTest.cpp)
+mps_unit_test(testCollision unit/collision/CollisionTest.cpp)
+
+# Regression tests: coarse tutorial runs (seconds each), labelled "regression"; the same
+# cases at full resolution are labelled "validation".
+add_executable(testTutorials regression/TutorialTest.cpp regression/CaseRunner.cpp)
+target_link_libraries(testTutorials PRIVATE MPS GTest::gtest_main)
+target_compile_definitions(testTutorials PRIVATE
+    MPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" MPS_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
+    MPS_TEST_TMP="${CMAKE_BINARY_DIR}/testTmp")
+add_dependencies(testTutorials mpsFoam createParticles mpsToVTK)
+function(mps_tutorial_test name filter label)
+    add_test(NAME ${name} COMMAND testTutorials --gtest_filter=${filter})
+    set_tests_properties(${name} PROPERTIES LABELS ${label})
+endfunction()
+mps_tutorial_test(regression.hydrostatic "RegressionHydrostatic.*" regression)

@@ -1,0 +1,86 @@
+#include "CaseRunner.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+
+namespace fs = std::filesystem;
+
+namespace mps::test {
+
+fs::path copyTutorial(const std::string& tutorial, const std::string& name)
+{
+    const fs::path source = fs::path(MPS_SOURCE_DIR) / "tutorials" / tutorial;
+    const fs::path target = fs::path(MPS_TEST_TMP) / "tutorials" / name;
+    fs::remove_all(target);
+    fs::create_directories(target);
+    for (const char* d : {"0", "constant", "system"})
+        if (fs::exists(source / d)) fs::copy(source / d, target / d, fs::copy_options::recursive);
+    return target;
+}
+
+std::string readText(const fs::path& file)
+{
+    std::ifstream in(file, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+void setEntry(const fs::path& file, const std::string& keyword, const std::string& value)
+{
+    std::string text = readText(file);
+    const std::regex line("(^|\\n)([ \\t]*" + keyword + "[ \\t]+)([^;\\n]*);");
+    std::smatch m;
+    if (!std::regex_search(text, m, line))
+        throw std::runtime_error("keyword " + keyword + " not found in " + file.string());
+    text.replace(static_cast<std::size_t>(m.position(3)), static_cast<std::size_t>(m.length(3)), value);
+    std::ofstream(file, std::ios::binary) << text;
+}
+
+int runApplication(const fs::path& caseDir, const std::string& application,
+                   const std::string& arguments)
+{
+    const std::string command = std::string(MPS_BIN_DIR) + "/" + application + " -case '" +
+                                caseDir.string() + "' " + arguments + " > '" +
+                                (caseDir / ("log." + application)).string() + "' 2>&1";
+    const int status = std::system(command.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+ProbeSeries readProbes(const fs::path& file)
+{
+    ProbeSeries series;
+    std::ifstream in(file);
+    for (std::string line; std::getline(in, line);)
+    {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream s(line);
+        scalar t;
+        s >> t;
+        std::vector<scalar> row;
+        for (scalar v; s >> v;) row.push_back(v);
+        series.time.push_back(t);
+        series.values.push_back(row);
+    }
+    return series;
+}
+
+std::pair<scalar, scalar> ProbeSeries::statistics(std::size_t k, scalar from) const
+{
+    scalar sum = 0, sum2 = 0;
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < time.size(); ++i)
+    {
+        if (time[i] <= from) continue;
+        sum += values[i][k];
+        sum2 += values[i][k] * values[i][k];
+        ++count;
+    }
+    if (count == 0) return {0, 0};
+    const scalar mean = sum / count;
+    return {mean, std::sqrt(std::max(0.0, sum2 / count - mean * mean))};
+}
+
+} // namespace mps::test

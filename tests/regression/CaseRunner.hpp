@@ -1,0 +1,39 @@
+#pragma once
+// Helpers for tests that run tutorials: copy a case, edit its entries, run an application,
+// read function-object output.
+
+#include "core/Types.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace mps::test {
+
+/// A fresh copy of tutorials/<tutorial> (its 0/, constant/, system/) under the test scratch
+/// directory, named name.
+std::filesystem::path copyTutorial(const std::string& tutorial, const std::string& name);
+
+/// Replace the value of the first line "keyword value;" of file (the keyword must exist).
+void setEntry(const std::filesystem::path& file, const std::string& keyword,
+              const std::string& value);
+
+/// Run build/bin/<application> -case caseDir [arguments], logging to log.<application>;
+/// returns the exit status.
+int runApplication(const std::filesystem::path& caseDir, const std::string& application,
+                   const std::string& arguments = "");
+
+/// The text of a file.
+std::string readText(const std::filesystem::path& file);
+
+/// A probes output file: times and, per row, one value per probe.
+struct ProbeSeries
+{
+    std::vector<scalar> time;
+    std::vector<std::vector<scalar>> values;
+    /// Mean and standard deviation of probe k over time > from.
+    std::pair<scalar, scalar> statistics(std::size_t k, scalar from) const;
+};
+ProbeSeries readProbes(const std::filesystem::path& file);
+
+} // namespace mps::test

@@ -1,0 +1,117 @@
+// Tutorials as regression tests: each case copied, coarsened, shortened and run; its metrics
+// checked against theory or experiment with stated tolerances.
+
+#include "CaseRunner.hpp"
+#include "io/Time.hpp"
+#include "io/TimeDirectory.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+
+namespace fs = std::filesystem;
+using namespace mps;
+
+namespace {
+
+/// The hydrostatic tutorial at L0 = 0.02 m (25 x 25 fluid particles) for 1.5 s, one variant.
+struct HydrostaticRun
+{
+    fs::path caseDir;
+    int createStatus = -1, solverStatus = -1;
+    test::ProbeSeries probe;
+    ParticleSet initial, final;
+
+    explicit HydrostaticRun(const std::string& variant)
+    {
+        caseDir = test::copyTutorial("hydrostatic", "hydrostatic-" + variant);
+        test::setEntry(caseDir / "constant" / "particleProperties", "L0", "0.02");
+        test::setEntry(caseDir / "system" / "controlDict", "endTime", "1.5");
+        test::setEntry(caseDir / "system" / "controlDict", "deltaT", "0.002");
+        test::setEntry(caseDir / "system" / "controlDict", "maxDeltaT", "0.002");
+        test::setEntry(caseDir / "system" / "controlDict", "writeInterval", "0.5");
+        if (variant == "original")
+        {
+            const fs::path solution = caseDir / "system" / "mpsSolution";
+            std::string text = test::readText(solution);
+            text.replace(text.find("mpsModels.improved"), 18, "mpsModels.original");
+            std::ofstream(solution) << text;
+        }
+        createStatus = test::runApplication(caseDir, "createParticles");
+        solverStatus = test::runApplication(caseDir, "mpsFoam");
+        probe = test::readProbes(caseDir / "postProcessing" / "probes" / "0" / "p");
+        initial = io::readTimeDirectory(caseDir, "0");
+        const auto times = io::Time::listTimes(caseDir);
+        final = io::readTimeDirectory(caseDir, times.back().name);
+    }
+
+    /// p / (rho g h) at the probe, 0.45 m below the surface.
+    std::pair<scalar, scalar> normalisedPressure(scalar from) const
+    {
+        const scalar rhoGh = 1000 * 9.81 * 0.45;
+        const auto [mean, deviation] = probe.statistics(0, from);
+        return {mean / rhoGh, deviation / rhoGh};
+    }
+};
+
+class RegressionHydrostatic : public ::testing::Test
+{
+protected:
+    static void SetUpTestSuite()
+    {
+        original_ = std::make_unique<HydrostaticRun>("original");
+        improved_ = std::make_unique<HydrostaticRun>("improved");
+    }
+    static void TearDownTestSuite()
+    {
+        original_.reset();
+        improved_.reset();
+    }
+    static std::unique_ptr<HydrostaticRun> original_, improved_;
+};
+std::unique_ptr<HydrostaticRun> RegressionHydrostatic::original_;
+std::unique_ptr<HydrostaticRun> RegressionHydrostatic::improved_;
+
+constexpr scalar gravityWaveSpeed = 2.2; // sqrt(g H), H = 0.5 m
+
+/// The run finished, lost no particle, and its particles stay near rest: RMS speed below
+/// 5 % of sqrt(g H), and the fastest particle below maxShare of it.
+void expectAtRest(const HydrostaticRun& run, scalar maxShare)
+{
+    ASSERT_EQ(run.createStatus, 0) << test::readText(run.caseDir / "log.createParticles");
+    ASSERT_EQ(run.solverStatus, 0) << test::readText(run.caseDir / "log.mpsFoam");
+    EXPECT_NEAR(run.probe.time.back(), 1.5, 1e-9);
+    EXPECT_EQ(run.final.count(ParticleType::fluid), run.initial.count(ParticleType::fluid));
+    EXPECT_EQ(run.final.count(ParticleType::inactive), 0);
+    scalar vMax = 0, sum2 = 0;
+    for (std::size_t i = 0; i < run.final.size(); ++i)
+        if (run.final.isFluid(i))
+        {
+            vMax = std::max(vMax, run.final.velocity[i].norm());
+            sum2 += run.final.velocity[i].squaredNorm();
+        }
+    const scalar rms = std::sqrt(sum2 / run.final.count(ParticleType::fluid));
+    EXPECT_LT(rms, 0.05 * gravityWaveSpeed);
+    EXPECT_LT(vMax, maxShare * gravityWaveSpeed);
+}
+
+} // namespace
+
+TEST_F(RegressionHydrostatic, originalMpsHoldsRhoGhWithinFivePercent)
+{
+    expectAtRest(*original_, 0.25);
+    const auto [mean, deviation] = original_->normalisedPressure(0.75);
+    RecordProperty("meanOriginal", std::to_string(mean));
+    EXPECT_NEAR(mean, 1.0, 0.05) << "standard deviation " << deviation;
+}
+
+TEST_F(RegressionHydrostatic, improvedMpsWithinThreePercentAndSteadier)
+{
+    expectAtRest(*improved_, 0.1);
+    const auto [mean, deviation] = improved_->normalisedPressure(0.5);
+    const auto [meanOriginal, deviationOriginal] = original_->normalisedPressure(0.5);
+    EXPECT_NEAR(mean, 1.0, 0.03);
+    EXPECT_LE(deviation, deviationOriginal) << "original mean " << meanOriginal;
+}

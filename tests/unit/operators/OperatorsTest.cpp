@@ -1,0 +1,103 @@
+// MPS operators on a regular lattice: exact results at interior particles.
+
+#include "../TestLattice.hpp"
+#include "neighbours/CellList.hpp"
+#include "operators/Operators.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace mps;
+
+namespace {
+
+struct LatticeSetup
+{
+    ParticleSet particles;
+    kernel::Kernel kernel;
+    NeighbourList list;
+    kernel::PairWeights weights;
+
+    LatticeSetup(int n, scalar L0, scalar jitter = 0)
+        : particles(test::lattice(n, n, L0, jitter)),
+          kernel(std::make_unique<kernel::KoshizukaOkaWeight>(), 2.1 * L0, 2.1 * L0, 2.1 * L0, L0, 2)
+    {
+        CellList cells(2);
+        cells.build(particles, kernel.maxRadius(), list);
+        kernel.weigh(list, weights);
+    }
+};
+
+constexpr int n = 15;
+constexpr scalar L0 = 0.01;
+
+} // namespace
+
+TEST(Operators, numberDensityEqualsN0Inside)
+{
+    LatticeSetup s(n, L0);
+    scalarField nd;
+    operators::numberDensity(s.particles, s.list, s.weights.numberDensity, nd);
+    for (int k = 0; k < n * n; ++k)
+    {
+        if (test::interior(k, n, n, 3))
+        {
+            EXPECT_NEAR(nd[k], s.kernel.n0(), 1e-12);
+        }
+        if (!test::interior(k, n, n, 1))
+        {
+            EXPECT_LT(nd[k], 0.97 * s.kernel.n0());
+        }
+    }
+}
+
+TEST(Operators, gradientOfALinearFieldIsItsSlope)
+{
+    LatticeSetup s(n, L0);
+    const Vector slope(3.0, -2.0, 0.0);
+    scalarField phi(s.particles.size());
+    for (std::size_t i = 0; i < phi.size(); ++i) phi[i] = 7 + slope.dot(s.particles.position[i]);
+    vectorField grad;
+    operators::gradient(s.particles, s.list, s.weights.gradient, phi, s.kernel.n0Gradient(), 2, grad);
+    for (int k = 0; k < n * n; ++k)
+        if (test::interior(k, n, n, 3))
+        {
+            EXPECT_NEAR(grad[k].x(), slope.x(), 1e-9) << k;
+            EXPECT_NEAR(grad[k].y(), slope.y(), 1e-9) << k;
+        }
+}
+
+TEST(Operators, laplacianOfRadiusSquaredIsTwiceTheDimension)
+{
+    LatticeSetup s(n, L0);
+    const Vector centre(0.07, 0.07, 0);
+    scalarField phi(s.particles.size());
+    for (std::size_t i = 0; i < phi.size(); ++i) phi[i] = (s.particles.position[i] - centre).squaredNorm();
+    scalarField lap;
+    operators::laplacian(s.particles, s.list, s.weights.laplacian, phi, s.kernel.n0Laplacian(),
+                         s.kernel.lambda(), 2, lap);
+    for (int k = 0; k < n * n; ++k)
+        if (test::interior(k, n, n, 3))
+        {
+            EXPECT_NEAR(lap[k], 4.0, 1e-9) << k;
+        }
+}
+
+TEST(Operators, vectorLaplacianOfAQuadraticVelocity)
+{
+    LatticeSetup s(n, L0);
+    vectorField v(s.particles.size());
+    for (std::size_t i = 0; i < v.size(); ++i)
+    {
+        const Vector& r = s.particles.position[i];
+        v[i] = Vector(r.y() * r.y(), r.x() * r.x() + r.y() * r.y(), 0); // lap = (2, 4, 0)
+    }
+    vectorField lap;
+    operators::laplacian(s.particles, s.list, s.weights.laplacian, v, s.kernel.n0Laplacian(),
+                         s.kernel.lambda(), 2, lap);
+    for (int k = 0; k < n * n; ++k)
+        if (test::interior(k, n, n, 3))
+        {
+            EXPECT_NEAR(lap[k].x(), 2.0, 1e-9);
+            EXPECT_NEAR(lap[k].y(), 4.0, 1e-9);
+        }
+}

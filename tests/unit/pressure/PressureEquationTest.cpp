@@ -1,0 +1,107 @@
+// The PPE matrix: symmetric, expected diagonal, Dirichlet rows dropped, floating blocks
+// pinned; PCG and CHOLMOD agree on one system.
+
+#include "../TestLattice.hpp"
+#include "freeSurface/NumberDensitySurface.hpp"
+#include "neighbours/CellList.hpp"
+#include "operators/Operators.hpp"
+#include "pressure/CholmodSolver.hpp"
+#include "pressure/PCGSolver.hpp"
+#include "pressure/PressureEquation.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace mps;
+
+namespace {
+
+constexpr scalar L0 = 0.01, dt = 1e-3, rho = 1000;
+
+struct System
+{
+    ParticleSet particles;
+    kernel::Kernel kernel{std::make_unique<kernel::KoshizukaOkaWeight>(), 2.1 * L0, 2.1 * L0,
+                          2.1 * L0, L0, 2};
+    NeighbourList list;
+    kernel::PairWeights weights;
+
+    explicit System(ParticleSet p) : particles(std::move(p))
+    {
+        CellList(2).build(particles, kernel.maxRadius(), list);
+        kernel.weigh(list, weights);
+        operators::numberDensity(particles, list, weights.numberDensity, particles.numberDensity);
+        freeSurface::NumberDensitySurface(0.97, kernel.n0())
+            .detect(particles, list, particles.numberDensity, particles.freeSurface);
+    }
+};
+
+/// A compressed block: a 12 x 12 lattice squeezed by 2 % so that the inside has n > n0.
+ParticleSet squeezedBlock()
+{
+    ParticleSet p = test::lattice(12, 12, 0.98 * L0, 0.02, 3);
+    return p;
+}
+
+} // namespace
+
+TEST(PressureEquation, matrixIsSymmetricWithTheExpectedDiagonal)
+{
+    System s(squeezedBlock());
+    pressure::PCGSolver solver(pressure::PCGSolver::Preconditioner::DIC, 1e-12, 1000);
+    pressure::PressureEquation ppe(s.kernel, rho, 1.0, false, solver);
+    ppe.solve(s.particles, s.list, s.weights, dt);
+    const pressure::SparseMatrix& A = ppe.matrix();
+    ASSERT_GT(A.rows(), 0);
+    const Eigen::SparseMatrix<scalar> At = A.transpose();
+    EXPECT_NEAR((Eigen::SparseMatrix<scalar>(A) - At).norm(), 0.0, 1e-9 * A.norm());
+
+    const scalar c = 2.0 * 2 / (s.kernel.lambda() * s.kernel.n0Laplacian());
+    const auto& rows = ppe.particleOfRow();
+    for (std::size_t r = 0; r < rows.size(); ++r)
+    {
+        const int i = rows[r];
+        EXPECT_FALSE(s.particles.freeSurface[i]);
+        scalar diagonal = 0;
+        for (std::size_t k = s.list.begin(i); k < s.list.end(i); ++k) diagonal += c * s.weights.laplacian[k];
+        EXPECT_NEAR(A.coeff(r, r), diagonal, 1e-9 * diagonal);
+        const scalar expectedSource =
+            rho / (dt * dt) * (s.particles.numberDensity[i] - s.kernel.n0()) / s.kernel.n0();
+        EXPECT_NEAR(ppe.source()[r], expectedSource, 1e-9 * std::abs(expectedSource) + 1e-9);
+    }
+}
+
+TEST(PressureEquation, pcgAndCholmodAgree)
+{
+    System s(squeezedBlock());
+    pressure::PCGSolver pcg(pressure::PCGSolver::Preconditioner::DIC, 1e-13, 2000);
+    pressure::PCGSolver dpcg(pressure::PCGSolver::Preconditioner::diagonal, 1e-13, 2000);
+    pressure::CholmodSolver cholmod;
+    pressure::PressureEquation ppe(s.kernel, rho, 1.0, false, pcg);
+    ppe.solve(s.particles, s.list, s.weights, dt);
+    const pressure::SparseMatrix A = ppe.matrix();
+    const pressure::VectorX b = ppe.source();
+    pressure::VectorX x1 = pressure::VectorX::Zero(b.size()), x2 = x1, x3 = x1;
+    EXPECT_TRUE(pcg.solve(A, b, x1).converged);
+    EXPECT_TRUE(dpcg.solve(A, b, x2).converged);
+    const auto perf = cholmod.solve(A, b, x3);
+    EXPECT_LT(perf.finalResidual, 1e-12);
+    EXPECT_LT((x1 - x3).norm() / x3.norm(), 1e-8);
+    EXPECT_LT((x2 - x3).norm() / x3.norm(), 1e-8);
+}
+
+TEST(PressureEquation, floatingBlockIsPinned)
+{
+    // an interior pocket cut off from every surface particle: only fluid, no Dirichlet row
+    ParticleSet p = test::lattice(9, 9, L0);
+    System s(p);
+    std::fill(s.particles.freeSurface.begin(), s.particles.freeSurface.end(), 0);
+    pressure::CholmodSolver cholmod;
+    pressure::PressureEquation ppe(s.kernel, rho, 1.0, false, cholmod);
+    ppe.solve(s.particles, s.list, s.weights, dt);
+    EXPECT_EQ(ppe.pinnedBlocks(), 1);
+    EXPECT_EQ(ppe.matrix().rows(), 80);
+    for (scalar v : s.particles.pressure)
+    {
+        EXPECT_TRUE(std::isfinite(v));
+    }
+}
