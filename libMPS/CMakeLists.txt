@@ -32,6 +32,8 @@ add_library(MPS
     functionObjects/FreeSurfaceStatistics.cpp
     functionObjects/FunctionObject.cpp
     functionObjects/Probes.cpp
+    functionObjects/SurgeFront.cpp
+    functionObjects/WaterHeight.cpp
 )
 target_include_directories(MPS PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(MPS PRIVATE ${CHOLMOD_INCLUDE_DIR})

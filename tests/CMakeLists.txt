@@ -21,6 +21,7 @@ mps_unit_test(testOperators unit/operators/OperatorsTest.cpp)
 mps_unit_test(testPressure unit/pressure/PressureEquationTest.cpp)
 mps_unit_test(testFreeSurface unit/freeSurface/FreeSurfaceTest.cpp)
 mps_unit_test(testCollision unit/collision/CollisionTest.cpp)
+mps_unit_test(testFunctionObjects unit/functionObjects/FunctionObjectsTest.cpp)
 
 # Regression tests: coarse tutorial runs (seconds each), labelled "regression"; the same
 # cases at full resolution are labelled "validation".
@@ -35,3 +36,4 @@ function(mps_tutorial_test name filter label)
     set_tests_properties(${name} PROPERTIES LABELS ${label})
 endfunction()
 mps_tutorial_test(regression.hydrostatic "RegressionHydrostatic.*" regression)
+mps_tutorial_test(regression.restart "RegressionRestart.*" regression)

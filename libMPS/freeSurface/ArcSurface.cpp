@@ -38,7 +38,7 @@ bool coversCircle(std::vector<Arc> arcs, scalar tolerance)
 }
 
 void ArcSurface::detect(const ParticleSet& particles, const NeighbourList& list,
-                        const scalarField&, std::vector<std::uint8_t>& surface) const
+                        const scalarField& n, std::vector<std::uint8_t>& surface) const
 {
     const std::size_t size = particles.size();
     surface.resize(size);
@@ -50,7 +50,12 @@ void ArcSurface::detect(const ParticleSet& particles, const NeighbourList& list,
         for (std::size_t i = 0; i < size; ++i)
         {
             surface[i] = 0;
-            if (!particles.hasPressure(i)) continue;
+            if (particles.type[i] == ParticleType::wall)
+            {
+                surface[i] = n[i] < wallThreshold_;
+                continue;
+            }
+            if (!particles.isFluid(i)) continue;
             arcs.clear();
             for (std::size_t k = list.begin(i); k < list.end(i); ++k)
             {

@@ -4,6 +4,8 @@
 // that circle centred on the direction to it, of half-width arccos(d / 2R). A particle is inner
 // only if the arcs of all its neighbours (wall and dummy included) cover 0..2pi with no gap
 // wider than the tolerance; otherwise it is on the free surface. 2-D only.
+// Wall particles always have walls and dummies on one side, so the arc test says nothing
+// about them; they are judged by number density, n* < wallBeta n0 (eq. 15).
 
 #include "freeSurface/FreeSurfaceDetector.hpp"
 
@@ -21,7 +23,10 @@ bool coversCircle(std::vector<Arc> arcs, scalar tolerance);
 class ArcSurface : public FreeSurfaceDetector
 {
 public:
-    ArcSurface(scalar radius, scalar gapTolerance) : radius_(radius), tolerance_(gapTolerance) {}
+    ArcSurface(scalar radius, scalar gapTolerance, scalar wallBeta, scalar n0)
+        : radius_(radius), tolerance_(gapTolerance), wallThreshold_(wallBeta * n0)
+    {
+    }
     word name() const override { return "arc"; }
     void detect(const ParticleSet& particles, const NeighbourList& list, const scalarField& n,
                 std::vector<std::uint8_t>& surface) const override;
@@ -29,6 +34,7 @@ public:
 private:
     scalar radius_;
     scalar tolerance_;
+    scalar wallThreshold_;
 };
 
 } // namespace mps::freeSurface

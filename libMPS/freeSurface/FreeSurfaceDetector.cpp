@@ -16,20 +16,21 @@ std::unique_ptr<FreeSurfaceDetector> FreeSurfaceDetector::New(const io::Dictiona
     std::cout << "Selecting free-surface detection " << method << std::endl;
     if (method == "arc")
     {
-        coeffs.checkKeywords({"radius", "gapTolerance"});
+        coeffs.checkKeywords({"radius", "gapTolerance", "wallBeta"});
         if (kernel.dimension() != 2)
             dict.fatal("the arc method of free-surface detection is 2-D only (dimension " +
                            std::to_string(kernel.dimension()) + ")",
                        dict.entry("method").line);
         const scalar radius = coeffs.getOrDefault<scalar>("radius", 1.0);
         const scalar tolerance = coeffs.getOrDefault<scalar>("gapTolerance", 0.0);
+        const scalar wallBeta = coeffs.getOrDefault<scalar>("wallBeta", 0.97);
         if (radius <= 0 || 2 * radius * kernel.L0() > kernel.maxRadius())
             coeffs.fatal("arcCoeffs radius must be positive and at most half the largest "
                          "effective radius (in units of L0)",
                          coeffs.found("radius") ? coeffs.entry("radius").line : coeffs.line());
-        std::cout << "    radius " << radius << " L0, gapTolerance " << tolerance << " rad"
-                  << std::endl;
-        return std::make_unique<ArcSurface>(radius * kernel.L0(), tolerance);
+        std::cout << "    radius " << radius << " L0, gapTolerance " << tolerance
+                  << " rad, wall particles by n < " << wallBeta << " n0" << std::endl;
+        return std::make_unique<ArcSurface>(radius * kernel.L0(), tolerance, wallBeta, kernel.n0());
     }
     coeffs.checkKeywords({"beta"});
     const scalar beta = coeffs.getOrDefault<scalar>("beta", 0.97);

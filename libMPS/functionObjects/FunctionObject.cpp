@@ -2,6 +2,8 @@
 
 #include "functionObjects/FreeSurfaceStatistics.hpp"
 #include "functionObjects/Probes.hpp"
+#include "functionObjects/SurgeFront.hpp"
+#include "functionObjects/WaterHeight.hpp"
 
 #include <iostream>
 
@@ -27,7 +29,8 @@ std::filesystem::path FunctionObject::outputDirectory() const
 
 const std::vector<word>& FunctionObjectList::types()
 {
-    static const std::vector<word> list{"probes", "freeSurfaceStatistics"};
+    static const std::vector<word> list{"probes", "surgeFront", "waterHeight",
+                                        "freeSurfaceStatistics"};
     return list;
 }
 
@@ -42,6 +45,10 @@ FunctionObjectList::FunctionObjectList(const io::Dictionary& controlDict, const 
         std::cout << "Selecting function object " << name << " of type " << type << std::endl;
         if (type == "probes")
             objects_.push_back(std::make_unique<Probes>(name, dict, run));
+        else if (type == "surgeFront")
+            objects_.push_back(std::make_unique<SurgeFront>(name, dict, run));
+        else if (type == "waterHeight")
+            objects_.push_back(std::make_unique<WaterHeight>(name, dict, run));
         else
             objects_.push_back(std::make_unique<FreeSurfaceStatistics>(name, dict, run));
     }

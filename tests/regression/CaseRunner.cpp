@@ -40,10 +40,11 @@ void setEntry(const fs::path& file, const std::string& keyword, const std::strin
 }
 
 int runApplication(const fs::path& caseDir, const std::string& application,
-                   const std::string& arguments)
+                   const std::string& arguments, const std::string& environment)
 {
-    const std::string command = std::string(MPS_BIN_DIR) + "/" + application + " -case '" +
-                                caseDir.string() + "' " + arguments + " > '" +
+    const std::string command = environment + " " + std::string(MPS_BIN_DIR) + "/" +
+                                application + " -case '" + caseDir.string() + "' " +
+                                arguments + " >> '" +
                                 (caseDir / ("log." + application)).string() + "' 2>&1";
     const int status = std::system(command.c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -18,10 +18,11 @@ std::filesystem::path copyTutorial(const std::string& tutorial, const std::strin
 void setEntry(const std::filesystem::path& file, const std::string& keyword,
               const std::string& value);
 
-/// Run build/bin/<application> -case caseDir [arguments], logging to log.<application>;
-/// returns the exit status.
+/// Run build/bin/<application> -case caseDir [arguments], logging to log.<application>
+/// (appended to); environment is prepended to the command ("OMP_NUM_THREADS=1").
+/// Returns the exit status.
 int runApplication(const std::filesystem::path& caseDir, const std::string& application,
-                   const std::string& arguments = "");
+                   const std::string& arguments = "", const std::string& environment = "");
 
 /// The text of a file.
 std::string readText(const std::filesystem::path& file);

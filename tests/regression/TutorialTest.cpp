@@ -115,3 +115,46 @@ TEST_F(RegressionHydrostatic, improvedMpsWithinThreePercentAndSteadier)
     EXPECT_NEAR(mean, 1.0, 0.03);
     EXPECT_LE(deviation, deviationOriginal) << "original mean " << meanOriginal;
 }
+
+namespace {
+
+/// The hydrostatic tutorial, coarse, with a fixed step, up to endTime.
+fs::path coarseHydrostatic(const std::string& name, const std::string& endTime)
+{
+    const fs::path caseDir = test::copyTutorial("hydrostatic", name);
+    test::setEntry(caseDir / "constant" / "particleProperties", "L0", "0.02");
+    test::setEntry(caseDir / "system" / "controlDict", "endTime", endTime);
+    test::setEntry(caseDir / "system" / "controlDict", "deltaT", "0.002");
+    test::setEntry(caseDir / "system" / "controlDict", "maxDeltaT", "0.002");
+    test::setEntry(caseDir / "system" / "controlDict", "writeInterval", "0.1");
+    return caseDir;
+}
+
+} // namespace
+
+TEST(RegressionRestart, stoppedAndRestartedRunReproducesTheUninterruptedOneBitForBit)
+{
+    const std::string oneThread = "OMP_NUM_THREADS=1";
+    const fs::path straight = coarseHydrostatic("restart-straight", "0.4");
+    ASSERT_EQ(test::runApplication(straight, "createParticles"), 0);
+    ASSERT_EQ(test::runApplication(straight, "mpsFoam", "", oneThread), 0);
+
+    const fs::path restarted = coarseHydrostatic("restart-restarted", "0.2");
+    ASSERT_EQ(test::runApplication(restarted, "createParticles"), 0);
+    ASSERT_EQ(test::runApplication(restarted, "mpsFoam", "", oneThread), 0);
+    test::setEntry(restarted / "system" / "controlDict", "endTime", "0.4");
+    ASSERT_EQ(test::runApplication(restarted, "mpsFoam", "", oneThread), 0);
+    EXPECT_NE(test::readText(restarted / "log.mpsFoam").find("Reading particles from time 0.2"),
+              std::string::npos);
+
+    const ParticleSet a = io::readTimeDirectory(straight, "0.4");
+    const ParticleSet b = io::readTimeDirectory(restarted, "0.4");
+    ASSERT_EQ(a.size(), b.size());
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        differing += a.position[i] != b.position[i] || a.velocity[i] != b.velocity[i] ||
+                     a.pressure[i] != b.pressure[i] || a.id[i] != b.id[i];
+    EXPECT_EQ(differing, 0u);
+    EXPECT_EQ(io::readTimeState(straight, "0.4", 0).index,
+              io::readTimeState(restarted, "0.4", 0).index);
+}

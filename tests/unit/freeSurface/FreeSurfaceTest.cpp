@@ -63,7 +63,7 @@ class SurfaceDetectors : public ::testing::TestWithParam<int>
 protected:
     std::unique_ptr<freeSurface::FreeSurfaceDetector> detector() const
     {
-        if (GetParam() == 0) return std::make_unique<freeSurface::ArcSurface>(L0, 0.0);
+        if (GetParam() == 0) return std::make_unique<freeSurface::ArcSurface>(L0, 0.0, 0.97, n0());
         return std::make_unique<freeSurface::NumberDensitySurface>(0.97, n0());
     }
 };
@@ -109,7 +109,7 @@ TEST(ArcSurface, jitteredBlockInteriorStaysInner)
     for (unsigned seed = 1; seed <= 5; ++seed)
     {
         ParticleSet p = test::lattice(n, n, L0, 0.1, seed);
-        const auto surface = detect(freeSurface::ArcSurface(L0, 0.0), p);
+        const auto surface = detect(freeSurface::ArcSurface(L0, 0.0, 0.97, n0()), p);
         for (int k = 0; k < n * n; ++k)
             if (test::interior(k, n, n, 1))
             {

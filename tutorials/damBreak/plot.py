@@ -1,0 +1,135 @@
+#!/usr/bin/env python3
+"""Dam break of Zhou et al. 1999 (Abdolmaleki et al. 2004; Wu, Tan & Xing 2014 section 6.1):
+front, wall pressure at P = (3.22, 0.16) m, water heights H1/H2, snapshots; against the
+experiment. Writes front.png, pressure.png, waterHeight.png, snapshots-<variant>.png and
+prints the figures of merit."""
+import os
+import sys
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.environ.get("MPS_PROJECT_DIR", "../.."), "bin", "tools"))
+import mpspost  # noqa: E402
+
+g, H, L, tankLength, L0 = 9.81, 0.6, 1.2, 3.22, 0.01
+rho = 1000.0
+timeScale = np.sqrt(g / H)  # T = t sqrt(g/H) = t sqrt(2g/L)
+variants = [v for v in ("original", "improved") if os.path.isdir(v)]
+colours = {"original": "tab:red", "improved": "tab:blue"}
+experiment = "experiment"
+
+
+def post(case, name, file):
+    return mpspost.readTable(os.path.join(case, "postProcessing", name, "0", file))
+
+
+def windowMax(T, P, lo, hi):
+    mask = (T >= lo) & (T <= hi)
+    k = np.argmax(P[mask])
+    return T[mask][k], P[mask][k]
+
+
+summary = []
+
+# front
+fig, ax = plt.subplots(figsize=(7, 4.5))
+T = np.linspace(0, 3, 50)
+ax.plot(T, 1 + T, "k--", lw=1, label="Ritter 1892 (shallow water, upper bound)")
+ax.axhline(tankLength / L, color="grey", lw=0.8)
+ax.axvline(2.49, color="k", lw=0.8, ls=":", label="first pressure rise, Buchner 2002 (T = 2.49)")
+for v in variants:
+    front = post(v, "surgeFront", "surgeFront.dat")
+    Tf, X = front[:, 0] * timeScale, front[:, 1] / L
+    ax.plot(Tf, X, color=colours[v], label=f"{v} MPS")
+    arrived = np.nonzero(front[:, 1] >= tankLength - L0)[0]
+    summary.append((v, "front at the wall, T", Tf[arrived[0]] if len(arrived) else float("nan")))
+ax.set_xlim(0, 3.5)
+ax.set_ylim(1, 2.9)
+ax.set_xlabel(r"$T = t\sqrt{2g/L}$")
+ax.set_ylabel(r"$X = x/L$")
+ax.set_title("Surge front, Zhou et al. 1999 case (L = 1.2 m)")
+ax.legend(fontsize=8)
+ax.grid(alpha=0.3)
+fig.tight_layout()
+fig.savefig("front.png", dpi=120)
+
+# pressure
+fig, ax = plt.subplots(figsize=(8, 4.5))
+buchner = mpspost.readCsv(os.path.join(experiment, "buchner_2002_exp_P1_0.16m_trixi.csv"))
+fluent = mpspost.readCsv(os.path.join(experiment, "abdolmaleki_2004_fluent_p_0.16m_openmps.csv"))
+ax.plot(buchner["T"], buchner["P"], "ko", ms=3, label="experiment, Buchner 2002 (MARIN)")
+ax.plot(fluent["T"], fluent["P"], "k-", lw=0.8, alpha=0.6, label="VOF, Abdolmaleki et al. 2004")
+for v in variants:
+    probe = post(v, "probes", "p")
+    Tp, P = probe[:, 0] * timeScale, probe[:, 1] / (rho * g * H)
+    ax.plot(Tp, P, color=colours[v], lw=0.7, label=f"{v} MPS")
+    rise = np.nonzero((Tp > 1.5) & (P >= 0.1))[0]
+    summary.append((v, "first pressure rise (P >= 0.1), T", Tp[rise[0]] if len(rise) else float("nan")))
+    T1, P1 = windowMax(Tp, P, 2.0, 4.5)
+    T2, P2 = windowMax(Tp, P, 5.0, 7.5)
+    summary += [(v, "first impact peak P", P1), (v, "first impact peak T", T1),
+                (v, "second peak P", P2), (v, "second peak T", T2)]
+ax.set_xlim(0, 8)
+ax.set_ylim(-0.1, 2.0)
+ax.set_xlabel(r"$T = t\sqrt{g/H}$")
+ax.set_ylabel(r"$P = p/\rho g H$ at (3.22, 0.16) m")
+ax.set_title("Wall pressure, Zhou et al. 1999 case")
+ax.legend(fontsize=8)
+ax.grid(alpha=0.3)
+fig.tight_layout()
+fig.savefig("pressure.png", dpi=120)
+
+# water heights
+fig, axes = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
+for k, (gauge, x) in enumerate((("h1", 2.725), ("h2", 2.228))):
+    ax = axes[k]
+    zhou = mpspost.readCsv(os.path.join(experiment, f"zhou_1999_exp_{gauge}_openmps.csv"))
+    fl = mpspost.readCsv(os.path.join(experiment, f"abdolmaleki_2004_fluent_{gauge}_openmps.csv"))
+    ax.plot(zhou["T"], zhou["h_over_H"], "ko", ms=2.5, label="experiment, Zhou et al. 1999 (origin uncertain)")
+    ax.plot(fl["T"], fl["h_over_H"], "k-", lw=0.8, alpha=0.6, label="VOF, Abdolmaleki et al. 2004")
+    for v in variants:
+        h = post(v, "waterHeight", "waterHeight.dat")
+        ax.plot(h[:, 0] * timeScale, h[:, 1 + k] / H, color=colours[v], lw=0.8, label=f"{v} MPS")
+    ax.set_title(f"H{k + 1} at x = {x} m")
+    ax.set_xlabel(r"$T = t\sqrt{g/H}$")
+    ax.set_xlim(0, 8)
+    ax.grid(alpha=0.3)
+axes[0].set_ylabel("h / H")
+axes[0].legend(fontsize=7)
+fig.tight_layout()
+fig.savefig("waterHeight.png", dpi=120)
+
+# snapshots coloured by pressure
+for v in variants:
+    shots = [0.3, 0.6, 0.9, 1.2, 1.5, 1.8]
+    fig, axes = plt.subplots(3, 2, figsize=(11, 9))
+    last = mpspost.times(v)[-1][0]
+    for ax, t in zip(axes.flat, shots):
+        if t > last + 1e-9:
+            ax.set_title(f"t = {t} s: not reached (run stopped at {last:g} s)")
+            continue
+        name = mpspost.nearestTime(v, t)
+        d = mpspost.readTime(v, name)
+        fluid = d["type"] == 0
+        walls = (d["type"] == 1) | (d["type"] == 2)
+        ax.scatter(d["position"][walls, 0], d["position"][walls, 1], s=0.3, c="0.6")
+        sc = ax.scatter(d["position"][fluid, 0], d["position"][fluid, 1], s=0.3,
+                        c=d["p"][fluid], cmap="jet", vmin=0, vmax=rho * g * H * 1.5)
+        ax.set_title(f"t = {name} s (T = {float(name) * timeScale:.2f})")
+        ax.set_aspect("equal")
+        ax.set_xlim(-0.05, 3.27)
+        ax.set_ylim(-0.05, 1.3)
+    fig.colorbar(sc, ax=axes, label="p [Pa]", shrink=0.6)
+    fig.suptitle(f"{v} MPS, particles coloured by pressure")
+    fig.savefig(f"snapshots-{v}.png", dpi=100)
+
+print("| variant | quantity | value |")
+print("|---|---|---|")
+for v, quantity, value in summary:
+    print(f"| {v} | {quantity} | {value:.3f} |")
+print("\nExperiment (Buchner 2002): first rise T = 2.49, first impact P = 0.687 at T = 2.77, "
+      "second peak P = 0.877 at T = 5.83")
+print("Wrote front.png, pressure.png, waterHeight.png, snapshots-*.png")
