@@ -73,3 +73,34 @@ def readCsv(path):
     rows = [[float(v) for v in line.strip().split(",")] for line in lines[1:]]
     columns = np.array(rows)
     return {name: columns[:, k] for k, name in enumerate(names)}
+
+
+def plotSnapshots(case, shots, xlim, ylim, vmax, title, filename, layout):
+    """Particles of the time directories nearest to shots, fluid coloured by pressure, walls
+    grey; times the run did not reach are marked as such."""
+    import matplotlib.pyplot as plt
+
+    rows, cols = layout
+    fig, axes = plt.subplots(rows, cols, figsize=(5.5 * cols, 3.0 * rows + 1.5))
+    last = times(case)[-1][0]
+    sc = None
+    for ax, t in zip(axes.flat, shots):
+        ax.set_aspect("equal")
+        ax.set_xlim(*xlim)
+        ax.set_ylim(*ylim)
+        if t > last + 1e-9:
+            ax.set_title(f"t = {t} s: not reached (run stopped at {last:g} s)")
+            continue
+        name = nearestTime(case, t)
+        d = readTime(case, name)
+        fluid = d["type"] == 0
+        walls = (d["type"] == 1) | (d["type"] == 2)
+        ax.scatter(d["position"][walls, 0], d["position"][walls, 1], s=0.2, c="0.6")
+        sc = ax.scatter(d["position"][fluid, 0], d["position"][fluid, 1], s=0.2,
+                        c=d["p"][fluid], cmap="jet", vmin=0, vmax=vmax)
+        ax.set_title(f"t = {name} s")
+    if sc is not None:
+        fig.colorbar(sc, ax=axes, label="p [Pa]", shrink=0.6)
+    fig.suptitle(title)
+    fig.savefig(filename, dpi=100)
+    plt.close(fig)

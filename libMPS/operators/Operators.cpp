@@ -49,18 +49,23 @@ void gradient(const ParticleSet& particles, const NeighbourList& list,
     }
 }
 
-void laplacian(const ParticleSet& particles, const NeighbourList& list,
-               const std::vector<scalar>& w, const scalarField& phi, scalar n0, scalar lambda,
-               int dimension, scalarField& lap)
+namespace {
+
+/// eq. (10) over fluid and wall neighbours, for the particles rowWanted selects.
+template <class Field>
+void laplacianOf(const ParticleSet& particles, const NeighbourList& list,
+                 const std::vector<scalar>& w, const Field& phi, scalar n0, scalar lambda,
+                 int dimension, bool (ParticleSet::*rowWanted)(std::size_t) const, Field& lap)
 {
+    using Value = typename Field::value_type;
     const std::size_t size = particles.size();
     lap.resize(size);
     const scalar coefficient = 2.0 * dimension / (lambda * n0);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < size; ++i)
     {
-        scalar sum = 0;
-        if (particles.hasPressure(i))
+        Value sum = phi[i] * 0.0; // zero of the field's type (scalar or vector)
+        if ((particles.*rowWanted)(i))
             for (std::size_t k = list.begin(i); k < list.end(i); ++k)
             {
                 const int j = list.index[k];
@@ -70,25 +75,20 @@ void laplacian(const ParticleSet& particles, const NeighbourList& list,
     }
 }
 
+} // namespace
+
+void laplacian(const ParticleSet& particles, const NeighbourList& list,
+               const std::vector<scalar>& w, const scalarField& phi, scalar n0, scalar lambda,
+               int dimension, scalarField& lap)
+{
+    laplacianOf(particles, list, w, phi, n0, lambda, dimension, &ParticleSet::hasPressure, lap);
+}
+
 void laplacian(const ParticleSet& particles, const NeighbourList& list,
                const std::vector<scalar>& w, const vectorField& phi, scalar n0, scalar lambda,
                int dimension, vectorField& lap)
 {
-    const std::size_t size = particles.size();
-    lap.resize(size);
-    const scalar coefficient = 2.0 * dimension / (lambda * n0);
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < size; ++i)
-    {
-        Vector sum = Vector::Zero();
-        if (particles.isFluid(i))
-            for (std::size_t k = list.begin(i); k < list.end(i); ++k)
-            {
-                const int j = list.index[k];
-                if (particles.hasPressure(j)) sum += (phi[j] - phi[i]) * w[k];
-            }
-        lap[i] = coefficient * sum;
-    }
+    laplacianOf(particles, list, w, phi, n0, lambda, dimension, &ParticleSet::isFluid, lap);
 }
 
 } // namespace mps::operators

@@ -104,27 +104,9 @@ fig.savefig("waterHeight.png", dpi=120)
 
 # snapshots coloured by pressure
 for v in variants:
-    shots = [0.3, 0.6, 0.9, 1.2, 1.5, 1.8]
-    fig, axes = plt.subplots(3, 2, figsize=(11, 9))
-    last = mpspost.times(v)[-1][0]
-    for ax, t in zip(axes.flat, shots):
-        if t > last + 1e-9:
-            ax.set_title(f"t = {t} s: not reached (run stopped at {last:g} s)")
-            continue
-        name = mpspost.nearestTime(v, t)
-        d = mpspost.readTime(v, name)
-        fluid = d["type"] == 0
-        walls = (d["type"] == 1) | (d["type"] == 2)
-        ax.scatter(d["position"][walls, 0], d["position"][walls, 1], s=0.3, c="0.6")
-        sc = ax.scatter(d["position"][fluid, 0], d["position"][fluid, 1], s=0.3,
-                        c=d["p"][fluid], cmap="jet", vmin=0, vmax=rho * g * H * 1.5)
-        ax.set_title(f"t = {name} s (T = {float(name) * timeScale:.2f})")
-        ax.set_aspect("equal")
-        ax.set_xlim(-0.05, 3.27)
-        ax.set_ylim(-0.05, 1.3)
-    fig.colorbar(sc, ax=axes, label="p [Pa]", shrink=0.6)
-    fig.suptitle(f"{v} MPS, particles coloured by pressure")
-    fig.savefig(f"snapshots-{v}.png", dpi=100)
+    mpspost.plotSnapshots(v, [0.3, 0.6, 0.9, 1.2, 1.5, 1.8], (-0.05, 3.27), (-0.05, 1.3),
+                          rho * g * H * 1.5, f"{v} MPS, particles coloured by pressure",
+                          f"snapshots-{v}.png", (3, 2))
 
 print("| variant | quantity | value |")
 print("|---|---|---|")

@@ -80,27 +80,10 @@ fig.tight_layout()
 fig.savefig("pressure.png", dpi=120)
 
 for v in variants:
-    shots = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6]
-    fig, axes = plt.subplots(2, 3, figsize=(12, 7.5))
-    last = mpspost.times(v)[-1][0]
-    for ax, t in zip(axes.flat, shots):
-        if t > last + 1e-9:
-            ax.set_title(f"t = {t} s: not reached (run stopped at {last:g} s)")
-            continue
-        name = mpspost.nearestTime(v, t)
-        d = mpspost.readTime(v, name)
-        fluid = d["type"] == 0
-        walls = (d["type"] == 1) | (d["type"] == 2)
-        ax.scatter(d["position"][walls, 0], d["position"][walls, 1], s=0.2, c="0.6")
-        sc = ax.scatter(d["position"][fluid, 0], d["position"][fluid, 1], s=0.2,
-                        c=d["p"][fluid], cmap="jet", vmin=0, vmax=rho * g * H)
-        ax.set_title(f"t = {name} s")
-        ax.set_aspect("equal")
-        ax.set_xlim(-0.01, 0.595)
-        ax.set_ylim(-0.01, 0.595)
-    fig.colorbar(sc, ax=axes, label="p [Pa]", shrink=0.6)
-    fig.suptitle(f"{v} MPS, particles coloured by pressure (times of the paper's Fig. 14)")
-    fig.savefig(f"snapshots-{v}.png", dpi=100)
+    mpspost.plotSnapshots(v, [0.1, 0.2, 0.3, 0.4, 0.5, 0.6], (-0.01, 0.595), (-0.01, 0.595),
+                          rho * g * H,
+                          f"{v} MPS, particles coloured by pressure (times of the paper's Fig. 14)",
+                          f"snapshots-{v}.png", (2, 3))
 
 print("| variant | quantity | value |")
 print("|---|---|---|")
