@@ -158,3 +158,43 @@ TEST(RegressionRestart, stoppedAndRestartedRunReproducesTheUninterruptedOneBitFo
     EXPECT_EQ(io::readTimeState(straight, "0.4", 0).index,
               io::readTimeState(restarted, "0.4", 0).index);
 }
+
+TEST(RegressionMpsToVTK, convertsEveryTimeDirectoryIntoOneSeries)
+{
+    const fs::path caseDir = coarseHydrostatic("mpsToVTK", "0.3");
+    ASSERT_EQ(test::runApplication(caseDir, "createParticles"), 0);
+    ASSERT_EQ(test::runApplication(caseDir, "mpsFoam"), 0);
+    fs::remove_all(caseDir / "VTK");
+    ASSERT_EQ(test::runApplication(caseDir, "mpsToVTK"), 0);
+    const auto times = io::Time::listTimes(caseDir);
+    ASSERT_EQ(times.size(), 4u); // 0, 0.1, 0.2, 0.3
+    const std::string pvd = test::readText(caseDir / "VTK" / "mpsToVTK.pvd");
+    for (const auto& t : times)
+    {
+        const auto state = io::readTimeState(caseDir, t.name, t.value);
+        const std::string file = "mpsToVTK_" + std::to_string(state.index) + ".vtp";
+        EXPECT_TRUE(fs::exists(caseDir / "VTK" / file)) << file;
+        EXPECT_NE(pvd.find("file=\"" + file + "\""), std::string::npos) << file;
+    }
+}
+
+TEST(RegressionSignals, sigtermWritesTheCurrentTimeAndExitsCleanly)
+{
+    const fs::path caseDir = coarseHydrostatic("sigterm", "100");
+    test::setEntry(caseDir / "system" / "controlDict", "writeInterval", "50");
+    ASSERT_EQ(test::runApplication(caseDir, "createParticles"), 0);
+    const std::string command = "cd '" + caseDir.string() + "' && (" MPS_BIN_DIR
+                                "/mpsFoam > log.mpsFoam 2>&1 & pid=$!; sleep 2; kill -TERM $pid;"
+                                " wait $pid; echo $? > status)";
+    ASSERT_EQ(std::system(command.c_str()), 0);
+    EXPECT_EQ(test::readText(caseDir / "status"), "0\n");
+    const std::string log = test::readText(caseDir / "log.mpsFoam");
+    EXPECT_NE(log.find("Received signal 15: writing the current time and stopping"),
+              std::string::npos);
+    const auto times = io::Time::listTimes(caseDir);
+    ASSERT_EQ(times.size(), 2u); // 0 and the time it stopped at
+    EXPECT_GT(times.back().value, 0);
+    EXPECT_LT(times.back().value, 50);
+    EXPECT_EQ(io::readTimeDirectory(caseDir, times.back().name).size(),
+              io::readTimeDirectory(caseDir, "0").size());
+}
