@@ -25,7 +25,8 @@ mps_unit_test(testFunctionObjects unit/functionObjects/FunctionObjectsTest.cpp)
 
 # Regression tests: coarse tutorial runs (seconds each), labelled "regression"; the same
 # cases at full resolution are labelled "validation".
-add_executable(testTutorials regression/TutorialTest.cpp regression/CaseRunner.cpp)
+add_executable(testTutorials regression/TutorialTest.cpp regression/BadInputTest.cpp
+                             regression/CaseRunner.cpp)
 target_link_libraries(testTutorials PRIVATE MPS GTest::gtest_main)
 target_compile_definitions(testTutorials PRIVATE
     MPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" MPS_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
@@ -39,3 +40,4 @@ mps_tutorial_test(regression.hydrostatic "RegressionHydrostatic.*" regression)
 mps_tutorial_test(regression.restart "RegressionRestart.*" regression)
 mps_tutorial_test(regression.mpsToVTK "RegressionMpsToVTK.*" regression)
 mps_tutorial_test(regression.signals "RegressionSignals.*" regression)
+mps_tutorial_test(regression.badInput "*RegressionBadInput*" regression)

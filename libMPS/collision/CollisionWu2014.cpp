@@ -4,8 +4,8 @@
 
 namespace mps::collision {
 
-CollisionWu2014::CollisionWu2014(scalar alpha, scalar beta, scalar L0)
-    : alpha_(alpha), contactDistance_(beta * L0)
+CollisionWu2014::CollisionWu2014(scalar alpha, scalar beta, scalar L0, bool walls)
+    : alpha_(alpha), contactDistance_(beta * L0), walls_(walls)
 {
 }
 
@@ -25,11 +25,12 @@ void CollisionWu2014::collide(ParticleSet& particles, const NeighbourList& list,
         {
             const int j = list.index[k];
             if (particles.type[j] == ParticleType::inactive) continue;
+            const bool movable = particles.isFluid(j);
+            if (!movable && !walls_) continue;
             const Vector rij = particles.position[j] - ri;
             const scalar d2 = rij.squaredNorm();
             if (d2 >= contact2 || d2 == 0) continue;
             const Vector normal = rij / std::sqrt(d2);
-            const bool movable = particles.isFluid(j);
             const Vector vj = movable ? particles.velocity[j] : Vector::Zero();
             const scalar approach = (vi - vj).dot(normal);
             if (approach <= 0) continue;
@@ -53,12 +54,13 @@ std::unique_ptr<CollisionModel> CollisionModel::New(const io::Dictionary& dict, 
     std::cout << "Selecting collision model " << model << std::endl;
     if (model == "none") return std::make_unique<NoCollision>();
     const io::Dictionary coeffs = dict.subDictOrEmpty("Wu2014Coeffs");
-    coeffs.checkKeywords({"alpha", "beta"});
+    coeffs.checkKeywords({"alpha", "beta", "walls"});
     const scalar alpha = coeffs.getOrDefault<scalar>("alpha", 0.2);
     const scalar beta = coeffs.getOrDefault<scalar>("beta", 0.99);
-    std::cout << "    alpha " << alpha << ", beta " << beta << " (contact at beta L0)"
-              << std::endl;
-    return std::make_unique<CollisionWu2014>(alpha, beta, L0);
+    const bool walls = coeffs.getOrDefault<bool>("walls", true);
+    std::cout << "    alpha " << alpha << ", beta " << beta << " (contact at beta L0), walls "
+              << (walls ? "immovable partners" : "left out") << std::endl;
+    return std::make_unique<CollisionWu2014>(alpha, beta, L0, walls);
 }
 
 } // namespace mps::collision

@@ -17,13 +17,15 @@ namespace mps::collision {
 class CollisionWu2014 : public CollisionModel
 {
 public:
-    CollisionWu2014(scalar alpha, scalar beta, scalar L0);
+    /// walls: whether wall and dummy particles take part (as immovable partners).
+    CollisionWu2014(scalar alpha, scalar beta, scalar L0, bool walls = true);
     word name() const override { return "Wu2014"; }
     void collide(ParticleSet& particles, const NeighbourList& list, scalar dt) override;
 
 private:
     scalar alpha_;
     scalar contactDistance_;
+    bool walls_;
     vectorField change_;
 };
 

@@ -2,6 +2,7 @@
 
 #include "core/Error.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <ostream>
@@ -153,6 +154,13 @@ ParticleSet generateParticles(const io::Dictionary& dict, scalar L0, int dimensi
     if (regions.keys().empty())
         regions.fatal("no regions in dictionary \"" + regions.name() + "\"", regions.line());
     ParticleGenerator generator(L0, dimension);
+    struct Box
+    {
+        word name;
+        Vector min, max;
+        const io::Dictionary* dict;
+    };
+    std::vector<Box> tanks, fluids;
     for (const auto& name : regions.keys())
     {
         const io::Dictionary& r = regions.subDict(name);
@@ -174,6 +182,7 @@ ParticleSet generateParticles(const io::Dictionary& dict, scalar L0, int dimensi
         if (type == "fluidBox")
         {
             r.checkKeywords({"type", "min", "max", "velocity", "hydrostaticPressure"});
+            fluids.push_back({name, min, max, &r});
             generator.addFluidBox(name, min, max, r.getOrDefault<Vector>("velocity", Vector::Zero()),
                                   r.getOrDefault<bool>("hydrostaticPressure", false), rho, g.norm());
         }
@@ -184,6 +193,7 @@ ParticleSet generateParticles(const io::Dictionary& dict, scalar L0, int dimensi
             const int dummyLayers = r.getOrDefault<int>("dummyLayers", 2);
             if (wallLayers < 1 || dummyLayers < 0)
                 r.fatal("a tank needs wallLayers >= 1 and dummyLayers >= 0", r.line());
+            tanks.push_back({name, min, max, &r});
             generator.addTank(name, min, max, r.getOrDefault<bool>("openTop", false), wallLayers,
                               dummyLayers);
         }
@@ -192,6 +202,23 @@ ParticleSet generateParticles(const io::Dictionary& dict, scalar L0, int dimensi
             r.checkKeywords({"type", "min", "max", "wallLayers"});
             generator.addSolidBox(name, min, max, r.getOrDefault<int>("wallLayers", 1));
         }
+    }
+    // fluid must start inside a tank (when there is one): outside it would fall forever
+    const scalar tolerance = 1e-9 * L0;
+    for (const auto& fluid : fluids)
+    {
+        if (tanks.empty()) break;
+        const bool inside = std::any_of(tanks.begin(), tanks.end(), [&](const Box& tank) {
+            for (int d = 0; d < dimension; ++d)
+                if (fluid.min[d] < tank.min[d] - tolerance || fluid.max[d] > tank.max[d] + tolerance)
+                    return false;
+            return true;
+        });
+        if (!inside)
+            fluid.dict->fatal("fluid particles of region " + fluid.name + " lie outside tank " +
+                                  tanks.front().name + ": the region must lie inside a tank's "
+                                  "min .. max",
+                              fluid.dict->entry("max").line);
     }
     ParticleSet particles = generator.build();
     for (const auto& c : generator.counts())

@@ -28,6 +28,8 @@ def post(case, name, file):
 
 def windowMax(T, P, lo, hi):
     mask = (T >= lo) & (T <= hi)
+    if not mask.any():
+        return float("nan"), float("nan")
     k = np.argmax(P[mask])
     return T[mask][k], P[mask][k]
 
