@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iostream>
 
 namespace fs = std::filesystem;
 using namespace mps;
@@ -197,4 +198,67 @@ TEST(RegressionSignals, sigtermWritesTheCurrentTimeAndExitsCleanly)
     EXPECT_LT(times.back().value, 50);
     EXPECT_EQ(io::readTimeDirectory(caseDir, times.back().name).size(),
               io::readTimeDirectory(caseDir, "0").size());
+}
+
+TEST(RegressionBlowUp, divergenceIsReportedAndNothingCorruptIsWritten)
+{
+    // a step forty times too long for L0 = 0.02 m: particles run away within a few steps
+    const fs::path caseDir = coarseHydrostatic("blowUp", "2");
+    test::setEntry(caseDir / "system" / "controlDict", "deltaT", "0.08");
+    test::setEntry(caseDir / "system" / "controlDict", "maxDeltaT", "0.08");
+    test::setEntry(caseDir / "system" / "controlDict", "writeInterval", "1");
+    test::setEntry(caseDir / "system" / "mpsModels.improved", "model", "none");
+    ASSERT_EQ(test::runApplication(caseDir, "createParticles"), 0);
+    EXPECT_EQ(test::runApplication(caseDir, "mpsFoam"), 1);
+    const std::string log = test::readText(caseDir / "log.mpsFoam");
+    EXPECT_NE(log.find("--> FATAL ERROR: the solution has diverged: particle id "),
+              std::string::npos) << log;
+    EXPECT_NE(log.find("nothing was written for it; the last written time 0 is intact"),
+              std::string::npos);
+    EXPECT_EQ(io::Time::listTimes(caseDir).size(), 1u);
+}
+
+TEST(RegressionKill, sigkillDuringWritesLeavesOnlyCompleteTimesAndRestartContinues)
+{
+    // every step written: a SIGKILL after a while lands in a write most of the time
+    const fs::path caseDir = coarseHydrostatic("sigkill", "100");
+    test::setEntry(caseDir / "system" / "controlDict", "writeControl", "timeStep");
+    test::setEntry(caseDir / "system" / "controlDict", "writeInterval", "1");
+    test::setEntry(caseDir / "system" / "controlDict", "writeFormat", "ascii"); // slower writes
+    ASSERT_EQ(test::runApplication(caseDir, "createParticles"), 0);
+    int killedMidWrite = 0;
+    for (const char* delay : {"1.3", "1.45", "1.6", "1.75", "1.9", "2.05"})
+    {
+        const std::string command = "cd '" + caseDir.string() + "' && (" MPS_BIN_DIR
+                                    "/mpsFoam > log.kill 2>&1 & pid=$!; sleep " +
+                                    std::string(delay) + "; kill -KILL $pid; wait $pid) 2> /dev/null";
+        std::system(command.c_str());
+        for (const auto& entry : fs::directory_iterator(caseDir))
+            if (entry.path().filename().string().ends_with(".writing"))
+            {
+                ++killedMidWrite;
+                // a half-written time is never picked up: it has no numeric name
+                fs::remove_all(entry.path());
+            }
+        const auto times = io::Time::listTimes(caseDir);
+        ASSERT_GT(times.size(), 1u);
+        for (const auto& t : times)
+        {
+            ParticleSet p;
+            ASSERT_NO_THROW(p = io::readTimeDirectory(caseDir, t.name)) << "time " << t.name;
+            EXPECT_EQ(p.size(), io::readTimeDirectory(caseDir, "0").size());
+        }
+    }
+    RecordProperty("killedMidWrite", killedMidWrite);
+    std::cout << "SIGKILL landed inside a write " << killedMidWrite << " time(s) of 6\n";
+    // a half-written time left beside the complete ones, as a kill inside a write leaves it
+    const auto latest = io::Time::listTimes(caseDir).back();
+    fs::create_directories(caseDir / ".99.writing");
+    std::ofstream(caseDir / ".99.writing" / "position") << "FoamFile { class vectorField; }\n5\n(";
+    // restart from the newest complete time and finish a few steps later
+    test::setEntry(caseDir / "system" / "controlDict", "endTime",
+                   std::to_string(latest.value + 0.01));
+    EXPECT_EQ(test::runApplication(caseDir, "mpsFoam"), 0);
+    EXPECT_NE(test::readText(caseDir / "log.mpsFoam").find("Reading particles from time " + latest.name),
+              std::string::npos);
 }
