@@ -3,6 +3,7 @@
 #include "core/Error.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -288,6 +289,8 @@ void Parser::parseEntries(const std::vector<Token>& tokens, std::size_t& pos, Di
         if (tokens[pos].isPunctuation('{'))
         {
             const Token& brace = tokens[pos++];
+            if (scopes_.size() >= 64)
+                fail("dictionaries nested more than 64 deep (keyword " + t.text + ")", brace);
             const std::string childName =
                 dict.name().empty() ? t.text : dict.name() + "/" + t.text;
             auto child = std::make_unique<Dictionary>(childName, *t.file, t.line);
@@ -454,6 +457,9 @@ void Dictionary::checkKeywords(const std::vector<std::string>& allowed) const
 
 namespace {
 
+/// An integer a label holds exactly (|n| <= 2^53: beyond that a double skips integers).
+bool isLabel(double n) { return std::abs(n) <= 9007199254740992.0; }
+
 /// Reads typed values from one entry's tokens; errors name the keyword and dictionary.
 class ValueReader
 {
@@ -513,7 +519,8 @@ public:
     label readLabel()
     {
         const Token& t = next("label (integer)");
-        if (t.kind != Token::Kind::number || !t.integer) wrongType(t, "label (integer)");
+        if (t.kind != Token::Kind::number || !t.integer || !isLabel(t.number))
+            wrongType(t, "label (integer)");
         return static_cast<label>(t.number);
     }
 
@@ -541,7 +548,8 @@ public:
 
     void expect(char c, const std::string& what)
     {
-        const Token& t = next("'" + std::string(1, c) + "'");
+        const char quoted[] = {'\'', c, '\'', '\0'};
+        const Token& t = next(quoted);
         if (!t.isPunctuation(c)) wrongType(t, what);
     }
 
@@ -563,7 +571,7 @@ public:
     {
         long declared = -1;
         const Token* t = peek();
-        if (t && t->kind == Token::Kind::number && t->integer)
+        if (t && t->kind == Token::Kind::number && t->integer && isLabel(t->number))
         {
             declared = static_cast<long>(t->number);
             ++pos_;

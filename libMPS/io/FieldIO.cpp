@@ -3,6 +3,7 @@
 #include "core/Error.hpp"
 #include "io/Dictionary.hpp"
 
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -170,11 +171,14 @@ public:
         return v;
     }
 
+    std::size_t remaining() const { return text_.size() - pos_; }
+
     void rawBytes(void* out, std::size_t bytes, std::size_t size)
     {
         if (pos_ + bytes > text_.size())
             fail("truncated binary field: expected " + std::to_string(size) +
                  " values, the file ends early");
+        if (bytes == 0) return; // an empty list: out may be null
         std::memcpy(out, text_.data() + pos_, bytes);
         pos_ += bytes;
     }
@@ -186,13 +190,9 @@ private:
     int line_ = 1;
 };
 
-template <class T> std::vector<T> readAny(const fs::path& path)
+template <class T> std::vector<T> parseAny(const std::string& text, const std::string& file)
 {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw FatalError("cannot open field file \"" + path.string() + "\"");
-    std::ostringstream s;
-    s << in.rdbuf();
-    FieldScanner scan(s.str(), path.string());
+    FieldScanner scan(text, file);
 
     const Dictionary header = scan.header().subDict("FoamFile");
     const word className = header.get<word>("class");
@@ -203,6 +203,9 @@ template <class T> std::vector<T> readAny(const fs::path& path)
     const word format = header.getWordOrDefault("format", {"ascii", "binary"}, "ascii");
 
     const std::size_t n = scan.count();
+    // every value takes at least one byte: a larger count is a corrupt header, not a field
+    if (n > scan.remaining())
+        scan.fail("the list of " + std::to_string(n) + " values is longer than the file");
     std::vector<T> field(n);
     scan.expect('(', "opening the list");
     constexpr int nc = FieldTraits<T>::components;
@@ -232,7 +235,7 @@ template <class T> std::vector<T> readAny(const fs::path& path)
             else if constexpr (std::is_same_v<T, label>)
             {
                 const double v = scan.number(i, n);
-                if (v != static_cast<double>(static_cast<label>(v)))
+                if (!(std::abs(v) <= 9007199254740992.0) || v != std::floor(v))
                     scan.fail("expected an integer label for element " + std::to_string(i));
                 field[i] = static_cast<label>(v);
             }
@@ -242,6 +245,15 @@ template <class T> std::vector<T> readAny(const fs::path& path)
     }
     scan.expect(')', "closing the list of " + std::to_string(n) + " values (too many values?)");
     return field;
+}
+
+template <class T> std::vector<T> readAny(const fs::path& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw FatalError("cannot open field file \"" + path.string() + "\"");
+    std::ostringstream s;
+    s << in.rdbuf();
+    return parseAny<T>(s.str(), path.string());
 }
 
 } // namespace
@@ -267,5 +279,18 @@ void writeField(const fs::path& path, const std::string& location, const vectorF
 scalarField readScalarField(const fs::path& path) { return readAny<scalar>(path); }
 labelField readLabelField(const fs::path& path) { return readAny<label>(path); }
 vectorField readVectorField(const fs::path& path) { return readAny<Vector>(path); }
+
+scalarField parseScalarField(const std::string& text, const std::string& file)
+{
+    return parseAny<scalar>(text, file);
+}
+labelField parseLabelField(const std::string& text, const std::string& file)
+{
+    return parseAny<label>(text, file);
+}
+vectorField parseVectorField(const std::string& text, const std::string& file)
+{
+    return parseAny<Vector>(text, file);
+}
 
 } // namespace mps::io

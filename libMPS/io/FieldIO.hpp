@@ -33,4 +33,9 @@ scalarField readScalarField(const std::filesystem::path& path);
 labelField readLabelField(const std::filesystem::path& path);
 vectorField readVectorField(const std::filesystem::path& path);
 
+/// The same from a file's text already in memory (file names it in errors).
+scalarField parseScalarField(const std::string& text, const std::string& file);
+labelField parseLabelField(const std::string& text, const std::string& file);
+vectorField parseVectorField(const std::string& text, const std::string& file);
+
 } // namespace mps::io
