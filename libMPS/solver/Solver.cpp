@@ -34,6 +34,13 @@ PhysicalProperties readPhysicalProperties(const io::Case& caseDir)
     p.dimension = particles.getOrDefault<int>("dimension", 2);
     if (p.dimension != 2 && p.dimension != 3)
         particles.fatal("dimension must be 2 or 3", particles.entry("dimension").line);
+    if (const io::Dictionary* domain = particles.findDict("domain"))
+    {
+        domain->checkKeywords({"min", "max"});
+        p.domainGiven = true;
+        p.domainMin = domain->get<Vector>("min");
+        p.domainMax = domain->get<Vector>("max");
+    }
     return p;
 }
 
@@ -96,12 +103,12 @@ io::Dictionary readSchemes(const io::Case& caseDir)
 
 Solver::Solver(const io::Case& caseDir, ParticleSet particles)
     : properties_(readPhysicalProperties(caseDir)), particles_(std::move(particles)),
-      kernel_(readKernel(readSchemes(caseDir), properties_.L0, properties_.dimension)),
+      schemes_(readSchemes(caseDir)),
+      kernel_(readKernel(schemes_, properties_.L0, properties_.dimension)),
       cellList_(properties_.dimension)
 {
-    const io::Dictionary schemes = caseDir.readDict("system/mpsSchemes");
     const word update =
-        schemes.getWordOrDefault("positionUpdate", {"corrected", "trapezoidal"}, "corrected");
+        schemes_.getWordOrDefault("positionUpdate", {"corrected", "trapezoidal"}, "corrected");
     positionUpdate_ = update == "corrected" ? &correctedPositions : &trapezoidalPositions;
     std::cout << "Selecting position update " << update << std::endl;
 
@@ -127,11 +134,10 @@ Solver::Solver(const io::Case& caseDir, ParticleSet particles)
         solution.subDictOrEmpty("wallRepulsion"), properties_.g.norm(), properties_.L0);
 
     // the domain: given, or the box around the initial particles, widened by two radii
-    const io::Dictionary particleProperties = caseDir.readDict("constant/particleProperties");
-    if (const io::Dictionary* domain = particleProperties.findDict("domain"))
+    if (properties_.domainGiven)
     {
-        domainMin_ = domain->get<Vector>("min");
-        domainMax_ = domain->get<Vector>("max");
+        domainMin_ = properties_.domainMin;
+        domainMax_ = properties_.domainMax;
     }
     else
     {

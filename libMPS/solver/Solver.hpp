@@ -36,6 +36,8 @@ struct PhysicalProperties
     Vector g = Vector(0, -9.81, 0);
     scalar L0 = 0;
     int dimension = 2;
+    bool domainGiven = false; ///< domain { min; max; } in particleProperties
+    Vector domainMin = Vector::Zero(), domainMax = Vector::Zero();
 };
 
 /// Read constant/transportProperties, constant/g and constant/particleProperties.
@@ -78,6 +80,7 @@ private:
 
     PhysicalProperties properties_;
     ParticleSet particles_;
+    io::Dictionary schemes_; ///< system/mpsSchemes
     kernel::Kernel kernel_;
     CellList cellList_;
     NeighbourList neighbours_;
