@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -148,6 +149,12 @@ TEST_P(RegressionBadInput, exitsWithOneClearMessage)
     EXPECT_EQ(status, 1) << log;
     EXPECT_NE(log.find(c.expect), std::string::npos) << log;
     EXPECT_NE(log.find("FATAL"), std::string::npos) << log;
+    // the message names the file the defect is in
+    const auto defect = std::find_if(c.operations.rbegin(), c.operations.rend(),
+                                     [](const Operation& op) { return op.kind != "prepare"; });
+    ASSERT_NE(defect, c.operations.rend());
+    const std::string file = fs::path(defect->fields.at(0)).filename().string();
+    EXPECT_NE(log.find(file), std::string::npos) << "no mention of " << file << "\n" << log;
     EXPECT_EQ(io::Time::listTimes(dir).size(), timesBefore) << "partial output";
     EXPECT_FALSE(fs::exists(dir / "VTK"));
     EXPECT_FALSE(fs::exists(dir / "postProcessing"));

@@ -262,3 +262,34 @@ TEST(RegressionKill, sigkillDuringWritesLeavesOnlyCompleteTimesAndRestartContinu
     EXPECT_NE(test::readText(caseDir / "log.mpsFoam").find("Reading particles from time " + latest.name),
               std::string::npos);
 }
+
+TEST(RegressionKill, killedAndRestartedRunReproducesTheUninterruptedOne)
+{
+    for (const char* threads : {"OMP_NUM_THREADS=1", "OMP_NUM_THREADS=2"})
+    {
+        const std::string tag = threads[16] == '1' ? "1" : "2";
+        const fs::path straight = coarseHydrostatic("kill-straight-" + tag, "1.5");
+        ASSERT_EQ(test::runApplication(straight, "createParticles"), 0);
+        ASSERT_EQ(test::runApplication(straight, "mpsFoam", "", threads), 0);
+
+        const fs::path killed = coarseHydrostatic("kill-killed-" + tag, "1.5");
+        ASSERT_EQ(test::runApplication(killed, "createParticles"), 0);
+        const std::string command = "cd '" + killed.string() + "' && (" + threads + " " +
+                                    MPS_BIN_DIR "/mpsFoam > log.kill 2>&1 & pid=$!; sleep 1;"
+                                    " kill -KILL $pid; wait $pid) 2> /dev/null";
+        std::system(command.c_str());
+        const auto left = io::Time::listTimes(killed).back();
+        ASSERT_LT(left.value, 1.5) << "the run ended before it was killed";
+        ASSERT_EQ(test::runApplication(killed, "mpsFoam", "", threads), 0);
+
+        const ParticleSet a = io::readTimeDirectory(straight, "1.5");
+        const ParticleSet b = io::readTimeDirectory(killed, "1.5");
+        ASSERT_EQ(a.size(), b.size());
+        std::size_t differing = 0;
+        for (std::size_t i = 0; i < a.size(); ++i)
+            differing += a.position[i] != b.position[i] || a.velocity[i] != b.velocity[i] ||
+                         a.pressure[i] != b.pressure[i];
+        // deterministic for a given thread count: bit for bit, not just within round-off
+        EXPECT_EQ(differing, 0u) << threads << ", killed at " << left.name;
+    }
+}
