@@ -41,7 +41,8 @@ for v in variants:
     front = post(v, "surgeFront", "surgeFront.dat")
     Tf, X = front[:, 0] * timeScale, front[:, 1] / L
     ax.plot(Tf, X, color=colours[v], label=f"{v} MPS")
-    before = mm["Z"] <= obstacleX / L
+    # up to the obstacle, and only as far as the run got
+    before = (mm["Z"] <= obstacleX / L) & (mm["T"] <= Tf[-1])
     simulated = np.interp(mm["T"][before], Tf, X)
     rms = np.sqrt(np.mean((simulated - mm["Z"][before]) ** 2))
     summary.append((v, "front RMS deviation from Martin & Moyce up to the obstacle [L]", rms))
