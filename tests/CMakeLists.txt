@@ -26,8 +26,8 @@ mps_unit_test(testFunctionObjects unit/functionObjects/FunctionObjectsTest.cpp)
 # Regression tests: coarse tutorial runs (seconds each), labelled "regression"; the same
 # cases at full resolution are labelled "validation".
 add_executable(testTutorials regression/TutorialTest.cpp regression/BadInputTest.cpp
-                             regression/CaseRunner.cpp)
-target_link_libraries(testTutorials PRIVATE MPS GTest::gtest_main)
+                             regression/CaseRunner.cpp regression/main.cpp)
+target_link_libraries(testTutorials PRIVATE MPS GTest::gtest)
 target_compile_definitions(testTutorials PRIVATE
     MPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" MPS_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
     MPS_TEST_TMP="${CMAKE_BINARY_DIR}/testTmp")

@@ -220,44 +220,41 @@ TEST(RegressionBlowUp, divergenceIsReportedAndNothingCorruptIsWritten)
 
 TEST(RegressionKill, sigkillDuringWritesLeavesOnlyCompleteTimesAndRestartContinues)
 {
-    // every step written: a SIGKILL after a while lands in a write most of the time
+    // 2500 fluid particles written in ASCII at every step: writing takes a good part of each
+    // step, so a SIGKILL lands inside a write within a few tries
     const fs::path caseDir = coarseHydrostatic("sigkill", "100");
+    test::setEntry(caseDir / "constant" / "particleProperties", "L0", "0.01");
     test::setEntry(caseDir / "system" / "controlDict", "writeControl", "timeStep");
     test::setEntry(caseDir / "system" / "controlDict", "writeInterval", "1");
-    test::setEntry(caseDir / "system" / "controlDict", "writeFormat", "ascii"); // slower writes
+    test::setEntry(caseDir / "system" / "controlDict", "writeFormat", "ascii");
     ASSERT_EQ(test::runApplication(caseDir, "createParticles"), 0);
-    int killedMidWrite = 0;
-    for (const char* delay : {"1.3", "1.45", "1.6", "1.75", "1.9", "2.05"})
+    const std::size_t particles = io::readTimeDirectory(caseDir, "0").size();
+    int kills = 0, killedMidWrite = 0;
+    while (killedMidWrite == 0 && kills < 20)
     {
+        ++kills;
+        const std::string delay = std::to_string(0.8 + 0.037 * kills);
         const std::string command = "cd '" + caseDir.string() + "' && (" MPS_BIN_DIR
-                                    "/mpsFoam > log.kill 2>&1 & pid=$!; sleep " +
-                                    std::string(delay) + "; kill -KILL $pid; wait $pid) 2> /dev/null";
+                                    "/mpsFoam > log.kill 2>&1 & pid=$!; sleep " + delay +
+                                    "; kill -KILL $pid; wait $pid) 2> /dev/null";
         std::system(command.c_str());
         for (const auto& entry : fs::directory_iterator(caseDir))
-            if (entry.path().filename().string().ends_with(".writing"))
-            {
-                ++killedMidWrite;
-                // a half-written time is never picked up: it has no numeric name
-                fs::remove_all(entry.path());
-            }
-        const auto times = io::Time::listTimes(caseDir);
-        ASSERT_GT(times.size(), 1u);
-        for (const auto& t : times)
+            if (entry.path().filename().string().ends_with(".writing")) ++killedMidWrite;
+        // whatever was killed, every time that restart could pick is complete
+        for (const auto& t : io::Time::listTimes(caseDir))
         {
             ParticleSet p;
             ASSERT_NO_THROW(p = io::readTimeDirectory(caseDir, t.name)) << "time " << t.name;
-            EXPECT_EQ(p.size(), io::readTimeDirectory(caseDir, "0").size());
+            ASSERT_EQ(p.size(), particles);
         }
     }
-    RecordProperty("killedMidWrite", killedMidWrite);
-    std::cout << "SIGKILL landed inside a write " << killedMidWrite << " time(s) of 6\n";
-    // a half-written time left beside the complete ones, as a kill inside a write leaves it
+    std::cout << "SIGKILL landed inside a write after " << kills << " kill(s)\n";
+    EXPECT_GT(killedMidWrite, 0) << "no kill landed inside a write in " << kills << " tries";
+
+    // restart picks the newest complete time, not the half-written one, and finishes
     const auto latest = io::Time::listTimes(caseDir).back();
-    fs::create_directories(caseDir / ".99.writing");
-    std::ofstream(caseDir / ".99.writing" / "position") << "FoamFile { class vectorField; }\n5\n(";
-    // restart from the newest complete time and finish a few steps later
     test::setEntry(caseDir / "system" / "controlDict", "endTime",
-                   std::to_string(latest.value + 0.01));
+                   std::to_string(latest.value + 0.005));
     EXPECT_EQ(test::runApplication(caseDir, "mpsFoam"), 0);
     EXPECT_NE(test::readText(caseDir / "log.mpsFoam").find("Reading particles from time " + latest.name),
               std::string::npos);

@@ -1,0 +1,137 @@
+// mpsBenchmark: the Zhou et al. 1999 dam break (tutorials/damBreak, improved MPS) at several
+// spacings, a fixed number of steps from a developed state; prints particles, wall time,
+// particle-steps per second, time per phase, PPE iterations per step and peak memory.
+//     build/bin/mpsBenchmark                       the table of benchmarks/results.md
+//     build/bin/mpsBenchmark --benchmark_filter=Solvers   the PPE solver comparison
+// Environment: MPS_BENCH_STEPS (measured steps, default 50), MPS_BENCH_WARMUP (default 200).
+
+#include "io/Case.hpp"
+#include "io/TimeDirectory.hpp"
+#include "particles/ParticleGenerator.hpp"
+#include "solver/Solver.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <regex>
+#include <sstream>
+#include <sys/resource.h>
+
+namespace fs = std::filesystem;
+using namespace mps;
+
+namespace {
+
+int fromEnvironment(const char* name, int value)
+{
+    const char* v = std::getenv(name);
+    return v ? std::atoi(v) : value;
+}
+
+void replaceEntry(const fs::path& file, const std::string& keyword, const std::string& value)
+{
+    std::ifstream in(file);
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    std::smatch m;
+    if (std::regex_search(text, m, std::regex("\\n\\s*" + keyword + "\\s+([^;\\n]*);")))
+        text.replace(static_cast<std::size_t>(m.position(1)), static_cast<std::size_t>(m.length(1)),
+                     value);
+    std::ofstream(file) << text;
+}
+
+/// A copy of tutorials/damBreak at spacing L0 with the given pressure solver.
+fs::path prepareCase(scalar L0, const std::string& solver, const std::string& preconditioner)
+{
+    std::ostringstream name;
+    name << "mpsBenchmark-" << L0 << "-" << solver << preconditioner;
+    const fs::path dir = fs::temp_directory_path() / name.str();
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    for (const char* d : {"constant", "system"})
+        fs::copy(fs::path(MPS_SOURCE_DIR) / "tutorials" / "damBreak" / d, dir / d,
+                 fs::copy_options::recursive);
+    std::ostringstream l;
+    l << L0;
+    replaceEntry(dir / "constant" / "particleProperties", "L0", l.str());
+    replaceEntry(dir / "system" / "mpsSolution", "solver", solver);
+    replaceEntry(dir / "system" / "mpsSolution", "preconditioner", preconditioner);
+    return dir;
+}
+
+void runDamBreak(benchmark::State& state, scalar L0, const std::string& solver,
+                 const std::string& preconditioner)
+{
+    const int warmup = fromEnvironment("MPS_BENCH_WARMUP", 200);
+    const int steps = fromEnvironment("MPS_BENCH_STEPS", 50);
+    const fs::path dir = prepareCase(L0, solver, preconditioner);
+    const io::Case caseDir(dir);
+
+    std::ostringstream quiet;
+    auto* coutBuffer = std::cout.rdbuf(quiet.rdbuf());
+    const auto properties = solver::readPhysicalProperties(caseDir);
+    ParticleSet particles =
+        generateParticles(caseDir.readDict("system/createParticlesDict"), L0, 2, properties.rho,
+                          properties.g, quiet);
+    solver::Solver mps(caseDir, std::move(particles));
+    // the paper's step at L0 = 0.01 m, scaled with L0 to keep the Courant number
+    const scalar dt = 0.0005 * L0 / 0.01;
+    for (int k = 0; k < warmup; ++k) mps.step(dt);
+    std::cout.rdbuf(coutBuffer);
+
+    const solver::PhaseTimer before = mps.timer();
+    label iterations = 0;
+    double wall = 0;
+    for (auto _ : state)
+    {
+        const auto start = std::chrono::steady_clock::now();
+        for (int k = 0; k < steps; ++k)
+        {
+            mps.step(dt);
+            iterations += mps.lastSolve().iterations;
+        }
+        wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        state.SetIterationTime(wall);
+    }
+    const auto n = static_cast<double>(mps.particles().size());
+    state.counters["particles"] = n;
+    state.counters["fluid"] = static_cast<double>(mps.particles().count(ParticleType::fluid));
+    state.counters["steps"] = steps;
+    state.counters["particleSteps/s"] = n * steps / wall;
+    state.counters["ms/step"] = 1e3 * wall / steps;
+    state.counters["PPEiter/step"] = static_cast<double>(iterations) / steps;
+    for (const auto& [phase, seconds] : mps.timer().phases())
+        state.counters["ms " + phase] = 1e3 * (seconds - before.seconds(phase)) / steps;
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    state.counters["peakMB"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
+    fs::remove_all(dir);
+}
+
+void DamBreak(benchmark::State& state)
+{
+    const scalar L0 = 1e-4 * static_cast<scalar>(state.range(0));
+    runDamBreak(state, L0, "PCG", "DIC");
+}
+
+void Solvers(benchmark::State& state)
+{
+    static const char* names[][2] = {{"PCG", "DIC"}, {"PCG", "diagonal"}, {"CHOLMOD", "DIC"}};
+    state.SetLabel(std::string(names[state.range(0)][0]) + " " +
+                   (state.range(0) == 2 ? "" : names[state.range(0)][1]));
+    runDamBreak(state, 0.01, names[state.range(0)][0], names[state.range(0)][1]);
+}
+
+} // namespace
+
+// spacing in units of 0.1 mm: 0.01, 0.005, 0.0025 m
+BENCHMARK(DamBreak)->Arg(100)->Arg(50)->Arg(25)->Iterations(1)->UseManualTime()
+    ->Unit(benchmark::kSecond);
+BENCHMARK(Solvers)->DenseRange(0, 2)->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
+// a coarse, quick case for the smoke test
+BENCHMARK(DamBreak)->Name("Smoke")->Arg(400)->Iterations(1)->UseManualTime();
+
+BENCHMARK_MAIN();
