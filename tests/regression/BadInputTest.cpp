@@ -140,7 +140,11 @@ TEST_P(RegressionBadInput, exitsWithOneClearMessage)
     fs::remove_all(dir);
     fs::copy(baseCase(), dir, fs::copy_options::recursive);
     fs::remove(dir / "log.createParticles");
-    for (const auto& op : c.operations) apply(dir, op);
+    for (const auto& op : c.operations)
+    {
+        apply(dir, op);
+        if (HasFatalFailure()) return;
+    }
     if (c.application == "createParticles") fs::remove_all(dir / "0");
     const auto timesBefore = io::Time::listTimes(dir).size();
 
