@@ -131,6 +131,18 @@ fs::path coarseHydrostatic(const std::string& name, const std::string& endTime)
     return caseDir;
 }
 
+/// How many particles differ in position, velocity, pressure or id, bit for bit (all of
+/// them if the sets differ in size).
+std::size_t particlesDiffering(const ParticleSet& a, const ParticleSet& b)
+{
+    if (a.size() != b.size()) return std::max(a.size(), b.size());
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        differing += a.position[i] != b.position[i] || a.velocity[i] != b.velocity[i] ||
+                     a.pressure[i] != b.pressure[i] || a.id[i] != b.id[i];
+    return differing;
+}
+
 } // namespace
 
 TEST(RegressionRestart, stoppedAndRestartedRunReproducesTheUninterruptedOneBitForBit)
@@ -148,14 +160,9 @@ TEST(RegressionRestart, stoppedAndRestartedRunReproducesTheUninterruptedOneBitFo
     EXPECT_NE(test::readText(restarted / "log.mpsFoam").find("Reading particles from time 0.2"),
               std::string::npos);
 
-    const ParticleSet a = io::readTimeDirectory(straight, "0.4");
-    const ParticleSet b = io::readTimeDirectory(restarted, "0.4");
-    ASSERT_EQ(a.size(), b.size());
-    std::size_t differing = 0;
-    for (std::size_t i = 0; i < a.size(); ++i)
-        differing += a.position[i] != b.position[i] || a.velocity[i] != b.velocity[i] ||
-                     a.pressure[i] != b.pressure[i] || a.id[i] != b.id[i];
-    EXPECT_EQ(differing, 0u);
+    EXPECT_EQ(particlesDiffering(io::readTimeDirectory(straight, "0.4"),
+                                 io::readTimeDirectory(restarted, "0.4")),
+              0u);
     EXPECT_EQ(io::readTimeState(straight, "0.4", 0).index,
               io::readTimeState(restarted, "0.4", 0).index);
 }
@@ -279,14 +286,10 @@ TEST(RegressionKill, killedAndRestartedRunReproducesTheUninterruptedOne)
         ASSERT_LT(left.value, 1.5) << "the run ended before it was killed";
         ASSERT_EQ(test::runApplication(killed, "mpsFoam", "", threads), 0);
 
-        const ParticleSet a = io::readTimeDirectory(straight, "1.5");
-        const ParticleSet b = io::readTimeDirectory(killed, "1.5");
-        ASSERT_EQ(a.size(), b.size());
-        std::size_t differing = 0;
-        for (std::size_t i = 0; i < a.size(); ++i)
-            differing += a.position[i] != b.position[i] || a.velocity[i] != b.velocity[i] ||
-                         a.pressure[i] != b.pressure[i];
         // deterministic for a given thread count: bit for bit, not just within round-off
-        EXPECT_EQ(differing, 0u) << threads << ", killed at " << left.name;
+        EXPECT_EQ(particlesDiffering(io::readTimeDirectory(straight, "1.5"),
+                                     io::readTimeDirectory(killed, "1.5")),
+                  0u)
+            << threads << ", killed at " << left.name;
     }
 }
