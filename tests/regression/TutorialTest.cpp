@@ -272,23 +272,23 @@ TEST(RegressionKill, killedAndRestartedRunReproducesTheUninterruptedOne)
     for (const char* threads : {"OMP_NUM_THREADS=1", "OMP_NUM_THREADS=2"})
     {
         const std::string tag = threads[16] == '1' ? "1" : "2";
-        const fs::path straight = coarseHydrostatic("kill-straight-" + tag, "1.5");
+        const fs::path straight = coarseHydrostatic("kill-straight-" + tag, "3");
         ASSERT_EQ(test::runApplication(straight, "createParticles"), 0);
         ASSERT_EQ(test::runApplication(straight, "mpsFoam", "", threads), 0);
 
-        const fs::path killed = coarseHydrostatic("kill-killed-" + tag, "1.5");
+        const fs::path killed = coarseHydrostatic("kill-killed-" + tag, "3");
         ASSERT_EQ(test::runApplication(killed, "createParticles"), 0);
         const std::string command = "cd '" + killed.string() + "' && (" + threads + " " +
-                                    MPS_BIN_DIR "/mpsFoam > log.kill 2>&1 & pid=$!; sleep 1;"
+                                    MPS_BIN_DIR "/mpsFoam > log.kill 2>&1 & pid=$!; sleep 0.7;"
                                     " kill -KILL $pid; wait $pid) 2> /dev/null";
         std::system(command.c_str());
         const auto left = io::Time::listTimes(killed).back();
-        ASSERT_LT(left.value, 1.5) << "the run ended before it was killed";
+        ASSERT_LT(left.value, 3) << "the run ended before it was killed";
         ASSERT_EQ(test::runApplication(killed, "mpsFoam", "", threads), 0);
 
         // deterministic for a given thread count: bit for bit, not just within round-off
-        EXPECT_EQ(particlesDiffering(io::readTimeDirectory(straight, "1.5"),
-                                     io::readTimeDirectory(killed, "1.5")),
+        EXPECT_EQ(particlesDiffering(io::readTimeDirectory(straight, "3"),
+                                     io::readTimeDirectory(killed, "3")),
                   0u)
             << threads << ", killed at " << left.name;
     }
