@@ -50,6 +50,18 @@ int runApplication(const fs::path& caseDir, const std::string& application,
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+int runAndSignal(const fs::path& caseDir, const std::string& signal, const std::string& delay,
+                 const std::string& logName, const std::string& environment)
+{
+    const std::string command = "cd '" + caseDir.string() + "' && (" + environment + " " +
+                                std::string(MPS_BIN_DIR) + "/mpsFoam > log." + logName +
+                                " 2>&1 & pid=$!; sleep " + delay + "; kill -" + signal +
+                                " $pid; wait $pid; echo $? > status." + logName +
+                                ") 2> /dev/null";
+    std::system(command.c_str());
+    return std::stoi(readText(caseDir / ("status." + logName)));
+}
+
 ProbeSeries readProbes(const fs::path& file)
 {
     ProbeSeries series;

@@ -24,6 +24,13 @@ void setEntry(const std::filesystem::path& file, const std::string& keyword,
 int runApplication(const std::filesystem::path& caseDir, const std::string& application,
                    const std::string& arguments = "", const std::string& environment = "");
 
+/// Start build/bin/mpsFoam on caseDir (logging to log.<logName>), send it signal ("TERM",
+/// "KILL") after delay seconds, and wait for it; returns its exit status as the shell gives
+/// it (128 + n when killed by signal n).
+int runAndSignal(const std::filesystem::path& caseDir, const std::string& signal,
+                 const std::string& delay, const std::string& logName = "mpsFoam",
+                 const std::string& environment = "");
+
 /// The text of a file.
 std::string readText(const std::filesystem::path& file);
 

@@ -191,11 +191,7 @@ TEST(RegressionSignals, sigtermWritesTheCurrentTimeAndExitsCleanly)
     const fs::path caseDir = coarseHydrostatic("sigterm", "100");
     test::setEntry(caseDir / "system" / "controlDict", "writeInterval", "50");
     ASSERT_EQ(test::runApplication(caseDir, "createParticles"), 0);
-    const std::string command = "cd '" + caseDir.string() + "' && (" MPS_BIN_DIR
-                                "/mpsFoam > log.mpsFoam 2>&1 & pid=$!; sleep 2; kill -TERM $pid;"
-                                " wait $pid; echo $? > status)";
-    ASSERT_EQ(std::system(command.c_str()), 0);
-    EXPECT_EQ(test::readText(caseDir / "status"), "0\n");
+    EXPECT_EQ(test::runAndSignal(caseDir, "TERM", "2"), 0);
     const std::string log = test::readText(caseDir / "log.mpsFoam");
     EXPECT_NE(log.find("Received signal 15: writing the current time and stopping"),
               std::string::npos);
@@ -240,11 +236,7 @@ TEST(RegressionKill, sigkillDuringWritesLeavesOnlyCompleteTimesAndRestartContinu
     while (killedMidWrite == 0 && kills < 20)
     {
         ++kills;
-        const std::string delay = std::to_string(0.8 + 0.037 * kills);
-        const std::string command = "cd '" + caseDir.string() + "' && (" MPS_BIN_DIR
-                                    "/mpsFoam > log.kill 2>&1 & pid=$!; sleep " + delay +
-                                    "; kill -KILL $pid; wait $pid) 2> /dev/null";
-        std::system(command.c_str());
+        test::runAndSignal(caseDir, "KILL", std::to_string(0.8 + 0.037 * kills), "kill");
         for (const auto& entry : fs::directory_iterator(caseDir))
             if (entry.path().filename().string().ends_with(".writing")) ++killedMidWrite;
         // whatever was killed, every time that restart could pick is complete
@@ -278,10 +270,7 @@ TEST(RegressionKill, killedAndRestartedRunReproducesTheUninterruptedOne)
 
         const fs::path killed = coarseHydrostatic("kill-killed-" + tag, "3");
         ASSERT_EQ(test::runApplication(killed, "createParticles"), 0);
-        const std::string command = "cd '" + killed.string() + "' && (" + threads + " " +
-                                    MPS_BIN_DIR "/mpsFoam > log.kill 2>&1 & pid=$!; sleep 0.7;"
-                                    " kill -KILL $pid; wait $pid) 2> /dev/null";
-        std::system(command.c_str());
+        test::runAndSignal(killed, "KILL", "0.7", "kill", threads);
         const auto left = io::Time::listTimes(killed).back();
         ASSERT_LT(left.value, 3) << "the run ended before it was killed";
         ASSERT_EQ(test::runApplication(killed, "mpsFoam", "", threads), 0);
