@@ -43,7 +43,8 @@ void replaceEntry(const fs::path& file, const std::string& keyword, const std::s
     std::ofstream(file) << text;
 }
 
-/// A copy of tutorials/damBreak at spacing L0 with the given pressure solver.
+/// A copy of tutorials/damBreak at spacing L0 with the given pressure solver (empty: the
+/// tutorial's own).
 fs::path prepareCase(scalar L0, const std::string& solver, const std::string& preconditioner)
 {
     std::ostringstream name;
@@ -57,8 +58,11 @@ fs::path prepareCase(scalar L0, const std::string& solver, const std::string& pr
     std::ostringstream l;
     l << L0;
     replaceEntry(dir / "constant" / "particleProperties", "L0", l.str());
-    replaceEntry(dir / "system" / "mpsSolution", "solver", solver);
-    replaceEntry(dir / "system" / "mpsSolution", "preconditioner", preconditioner);
+    if (!solver.empty())
+    {
+        replaceEntry(dir / "system" / "mpsSolution", "solver", solver);
+        replaceEntry(dir / "system" / "mpsSolution", "preconditioner", preconditioner);
+    }
     return dir;
 }
 
@@ -79,7 +83,8 @@ void runDamBreak(benchmark::State& state, scalar L0, const std::string& solver,
     solver::Solver mps(caseDir, std::move(particles));
     // the paper's step at L0 = 0.01 m, scaled with L0 to keep the Courant number
     const scalar dt = 0.0005 * L0 / 0.01;
-    for (int k = 0; k < warmup; ++k) mps.step(dt);
+    label timeIndex = 0;
+    for (int k = 0; k < warmup; ++k) mps.step(dt, ++timeIndex);
     std::cout.rdbuf(coutBuffer);
 
     const solver::PhaseTimer before = mps.timer();
@@ -90,7 +95,7 @@ void runDamBreak(benchmark::State& state, scalar L0, const std::string& solver,
         const auto start = std::chrono::steady_clock::now();
         for (int k = 0; k < steps; ++k)
         {
-            mps.step(dt);
+            mps.step(dt, ++timeIndex);
             iterations += mps.lastSolve().iterations;
         }
         wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -114,7 +119,7 @@ void runDamBreak(benchmark::State& state, scalar L0, const std::string& solver,
 void DamBreak(benchmark::State& state)
 {
     const scalar L0 = 1e-4 * static_cast<scalar>(state.range(0));
-    runDamBreak(state, L0, "PCG", "DIC");
+    runDamBreak(state, L0, "", "");
 }
 
 void Solvers(benchmark::State& state)

@@ -6,12 +6,17 @@
 
 namespace mps::freeSurface {
 
-bool coversCircle(std::vector<Arc> arcs, scalar tolerance)
+bool coversCircle(const std::vector<Arc>& arcs, scalar tolerance)
+{
+    std::vector<Arc> pieces;
+    return coversCircle(arcs, tolerance, pieces);
+}
+
+bool coversCircle(const std::vector<Arc>& arcs, scalar tolerance, std::vector<Arc>& pieces)
 {
     constexpr scalar twoPi = 2 * std::numbers::pi;
     // bring every arc to start in [0, 2pi); an arc running past 2pi is split in two
-    std::vector<Arc> pieces;
-    pieces.reserve(2 * arcs.size());
+    pieces.clear();
     for (auto [a, b] : arcs)
     {
         if (b - a >= twoPi) return true;
@@ -45,7 +50,7 @@ void ArcSurface::detect(const ParticleSet& particles, const NeighbourList& list,
     const scalar diameter = 2 * radius_;
 #pragma omp parallel
     {
-        std::vector<Arc> arcs;
+        std::vector<Arc> arcs, pieces;
 #pragma omp for schedule(static)
         for (std::size_t i = 0; i < size; ++i)
         {
@@ -66,7 +71,7 @@ void ArcSurface::detect(const ParticleSet& particles, const NeighbourList& list,
                 const scalar halfWidth = std::acos(d / diameter);
                 arcs.emplace_back(centre - halfWidth, centre + halfWidth);
             }
-            surface[i] = !coversCircle(arcs, tolerance_);
+            surface[i] = !coversCircle(arcs, tolerance_, pieces);
         }
     }
 }

@@ -17,7 +17,9 @@ namespace mps::freeSurface {
 using Arc = std::pair<scalar, scalar>;
 
 /// True if the union of arcs covers the whole circle, ignoring gaps up to tolerance radians.
-bool coversCircle(std::vector<Arc> arcs, scalar tolerance);
+bool coversCircle(const std::vector<Arc>& arcs, scalar tolerance);
+/// The same, with the caller's work array (no allocation once it has grown).
+bool coversCircle(const std::vector<Arc>& arcs, scalar tolerance, std::vector<Arc>& pieces);
 
 /// The arc method; radius R and the gap tolerance are options (docs/method.md).
 class ArcSurface : public FreeSurfaceDetector

@@ -1,16 +1,26 @@
 #include "neighbours/CellList.hpp"
 
 #include <algorithm>
-#include <array>
-#include <limits>
 #include <cmath>
+#include <limits>
 
 namespace mps {
 
-void CellList::build(const ParticleSet& particles, scalar radius, NeighbourList& list)
+namespace {
+
+long cellCoordinate(const Vector& r, int d, int dimension, const Vector& lo, scalar radius,
+                    const std::array<long, 3>& cells)
+{
+    return d < dimension
+               ? std::clamp(static_cast<long>((r[d] - lo[d]) / radius), 0L, cells[d] - 1)
+               : 0L;
+}
+
+} // namespace
+
+void CellList::bin(const ParticleSet& particles, scalar radius)
 {
     const std::size_t n = particles.size();
-    list.radius = radius;
     Vector lo = Vector::Constant(std::numeric_limits<scalar>::max());
     Vector hi = Vector::Constant(std::numeric_limits<scalar>::lowest());
     for (std::size_t i = 0; i < n; ++i)
@@ -20,22 +30,16 @@ void CellList::build(const ParticleSet& particles, scalar radius, NeighbourList&
         hi = hi.cwiseMax(particles.position[i]);
     }
     if (lo.x() > hi.x()) lo = hi = Vector::Zero();
-
-    std::array<long, 3> cells{1, 1, 1};
+    lo_ = lo;
+    cells_ = {1, 1, 1};
     for (int d = 0; d < dimension_; ++d)
-        cells[d] = static_cast<long>(std::floor((hi[d] - lo[d]) / radius)) + 1;
-    const std::size_t nCells = static_cast<std::size_t>(cells[0] * cells[1] * cells[2]);
-    const std::size_t none = nCells;
-
-    auto cellCoordinate = [&](const Vector& r, int d) {
-        return d < dimension_ ? std::clamp(static_cast<long>((r[d] - lo[d]) / radius), 0L,
-                                           cells[d] - 1)
-                              : 0L;
-    };
+        cells_[d] = static_cast<long>(std::floor((hi[d] - lo[d]) / radius)) + 1;
+    nCells_ = static_cast<std::size_t>(cells_[0] * cells_[1] * cells_[2]);
+    const std::size_t none = nCells_;
 
     // counting sort of particles by cell
     cellOf_.resize(n);
-    cellStart_.assign(nCells + 2, 0);
+    cellStart_.assign(nCells_ + 2, 0);
     for (std::size_t i = 0; i < n; ++i)
     {
         if (particles.type[i] == ParticleType::inactive)
@@ -44,40 +48,56 @@ void CellList::build(const ParticleSet& particles, scalar radius, NeighbourList&
             continue;
         }
         const Vector& r = particles.position[i];
+        auto coordinate = [&](int d) {
+            return cellCoordinate(r, d, dimension_, lo_, radius, cells_);
+        };
         cellOf_[i] = static_cast<std::size_t>(
-            (cellCoordinate(r, 2) * cells[1] + cellCoordinate(r, 1)) * cells[0] +
-            cellCoordinate(r, 0));
+            (coordinate(2) * cells_[1] + coordinate(1)) * cells_[0] + coordinate(0));
         ++cellStart_[cellOf_[i] + 1];
     }
-    for (std::size_t c = 0; c < nCells; ++c) cellStart_[c + 1] += cellStart_[c];
-    sorted_.resize(cellStart_[nCells]);
-    {
-        std::vector<std::size_t> fill(cellStart_.begin(), cellStart_.end() - 1);
-        for (std::size_t i = 0; i < n; ++i)
-            if (cellOf_[i] != none) sorted_[fill[cellOf_[i]]++] = static_cast<int>(i);
-    }
+    for (std::size_t c = 0; c < nCells_; ++c) cellStart_[c + 1] += cellStart_[c];
+    sorted_.resize(cellStart_[nCells_]);
+    fill_.assign(cellStart_.begin(), cellStart_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i)
+        if (cellOf_[i] != none) sorted_[fill_[cellOf_[i]]++] = static_cast<int>(i);
+}
 
+void CellList::cellOrder(const ParticleSet& particles, scalar radius, std::vector<int>& order)
+{
+    bin(particles, radius);
+    order.assign(sorted_.begin(), sorted_.end());
+    for (std::size_t i = 0; i < particles.size(); ++i)
+        if (particles.type[i] == ParticleType::inactive) order.push_back(static_cast<int>(i));
+}
+
+void CellList::build(const ParticleSet& particles, scalar radius, NeighbourList& list)
+{
+    bin(particles, radius);
+    const std::size_t n = particles.size();
+    list.radius = radius;
     const scalar radius2 = radius * radius;
     const long zReach = dimension_ == 3 ? 1 : 0;
-
     // visit the particles within radius of particle i, in cell order
     auto forEachNeighbour = [&](std::size_t i, auto&& visit) {
         const Vector& ri = particles.position[i];
-        const long cx = cellCoordinate(ri, 0), cy = cellCoordinate(ri, 1),
-                   cz = cellCoordinate(ri, 2);
-        for (long z = std::max(0L, cz - zReach); z <= std::min(cells[2] - 1, cz + zReach); ++z)
-            for (long y = std::max(0L, cy - 1); y <= std::min(cells[1] - 1, cy + 1); ++y)
-                for (long x = std::max(0L, cx - 1); x <= std::min(cells[0] - 1, cx + 1); ++x)
+        auto coordinate = [&](int d) {
+            return cellCoordinate(ri, d, dimension_, lo_, radius, cells_);
+        };
+        const long cx = coordinate(0), cy = coordinate(1), cz = coordinate(2);
+        for (long z = std::max(0L, cz - zReach); z <= std::min(cells_[2] - 1, cz + zReach); ++z)
+            for (long y = std::max(0L, cy - 1); y <= std::min(cells_[1] - 1, cy + 1); ++y)
+            {
+                // the three cells of a row are contiguous in sorted_
+                const long x0 = std::max(0L, cx - 1), x1 = std::min(cells_[0] - 1, cx + 1);
+                const std::size_t row = static_cast<std::size_t>((z * cells_[1] + y) * cells_[0]);
+                for (std::size_t k = cellStart_[row + x0]; k < cellStart_[row + x1 + 1]; ++k)
                 {
-                    const std::size_t c = static_cast<std::size_t>((z * cells[1] + y) * cells[0] + x);
-                    for (std::size_t k = cellStart_[c]; k < cellStart_[c + 1]; ++k)
-                    {
-                        const int j = sorted_[k];
-                        if (static_cast<std::size_t>(j) == i) continue;
-                        const scalar r2 = (particles.position[j] - ri).squaredNorm();
-                        if (r2 < radius2) visit(j, r2);
-                    }
+                    const int j = sorted_[k];
+                    if (static_cast<std::size_t>(j) == i) continue;
+                    const scalar r2 = (particles.position[j] - ri).squaredNorm();
+                    if (r2 < radius2) visit(j, r2);
                 }
+            }
     };
     auto wanted = [&](std::size_t i) { return particles.hasPressure(i); };
 

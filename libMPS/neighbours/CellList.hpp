@@ -5,6 +5,8 @@
 #include "neighbours/NeighbourList.hpp"
 #include "particles/ParticleSet.hpp"
 
+#include <array>
+
 namespace mps {
 
 /// Builds neighbour lists; its work arrays are kept between calls (no per-step allocation
@@ -18,8 +20,20 @@ public:
     /// rows: nothing is computed for them); inactive particles are nobody's neighbours.
     void build(const ParticleSet& particles, scalar radius, NeighbourList& list);
 
+    /// The order that sorts the particles by cell (cells of side `radius`, x fastest, then y,
+    /// then z; within a cell, the current order), inactive particles last. Neighbours then
+    /// sit close together in memory.
+    void cellOrder(const ParticleSet& particles, scalar radius, std::vector<int>& order);
+
 private:
+    /// Bin the active particles into cells of side radius (counting sort into sorted_).
+    void bin(const ParticleSet& particles, scalar radius);
+
     int dimension_;
+    Vector lo_ = Vector::Zero();
+    std::array<long, 3> cells_{1, 1, 1};
+    std::size_t nCells_ = 1;
+    std::vector<std::size_t> fill_;
     std::vector<std::size_t> cellOf_;
     std::vector<std::size_t> cellStart_;
     std::vector<int> sorted_;

@@ -43,4 +43,27 @@ label ParticleSet::count(ParticleType t) const
     return static_cast<label>(std::count(type.begin(), type.end(), t));
 }
 
+namespace {
+
+template <class Array>
+void gather(Array& values, const std::vector<int>& order, Array& scratch)
+{
+    scratch.resize(values.size());
+    for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = values[order[k]];
+    values.swap(scratch);
+}
+
+} // namespace
+
+void ParticleSet::permute(const std::vector<int>& order, ParticleSet& scratch)
+{
+    gather(position, order, scratch.position);
+    gather(velocity, order, scratch.velocity);
+    gather(pressure, order, scratch.pressure);
+    gather(numberDensity, order, scratch.numberDensity);
+    gather(freeSurface, order, scratch.freeSurface);
+    gather(type, order, scratch.type);
+    gather(id, order, scratch.id);
+}
+
 } // namespace mps

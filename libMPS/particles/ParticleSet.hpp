@@ -38,6 +38,10 @@ struct ParticleSet
     /// Append one particle at rest with zero pressure.
     void add(const Vector& r, ParticleType t, label particleId);
     label count(ParticleType t) const;
+
+    /// Reorder: particle k becomes the old particle order[k]. scratch holds the old arrays
+    /// afterwards (kept by the caller so that reordering does not allocate).
+    void permute(const std::vector<int>& order, ParticleSet& scratch);
     bool isFluid(std::size_t i) const { return type[i] == ParticleType::fluid; }
     /// Fluid and wall particles: those whose pressure is solved for.
     bool hasPressure(std::size_t i) const

@@ -4,19 +4,49 @@
 
 #include <Eigen/CholmodSupport>
 
+#include <algorithm>
+
 namespace mps::pressure {
+
+struct CholmodSolver::Factorisation
+{
+    Eigen::SparseMatrix<scalar> columnMajor;
+    Eigen::CholmodDecomposition<Eigen::SparseMatrix<scalar>, Eigen::Lower> cholesky;
+};
+
+CholmodSolver::CholmodSolver() : factorisation_(std::make_unique<Factorisation>()) {}
+
+CholmodSolver::~CholmodSolver() = default;
 
 SolverPerformance CholmodSolver::solve(const SparseMatrix& A, const VectorX& b, VectorX& x)
 {
     SolverPerformance perf;
     perf.solverName = "CHOLMOD";
     perf.initialResidual = normalisedResidual(A, b, x);
-    const Eigen::SparseMatrix<scalar> columnMajor = A;
-    Eigen::CholmodDecomposition<Eigen::SparseMatrix<scalar>, Eigen::Lower> cholesky;
-    cholesky.compute(columnMajor);
-    if (cholesky.info() != Eigen::Success)
+    Factorisation& f = *factorisation_;
+    f.columnMajor = A;
+
+    const int* outer = A.outerIndexPtr();
+    const int* inner = A.innerIndexPtr();
+    const auto rows = static_cast<std::size_t>(A.outerSize());
+    const auto entries = static_cast<std::size_t>(A.nonZeros());
+    const bool samePattern = solves_ > 0 && outer_.size() == rows + 1 &&
+                             inner_.size() == entries &&
+                             std::equal(outer_.begin(), outer_.end(), outer) &&
+                             std::equal(inner_.begin(), inner_.end(), inner);
+    if (samePattern)
+        ++reuses_;
+    else
+    {
+        f.cholesky.analyzePattern(f.columnMajor);
+        outer_.assign(outer, outer + rows + 1);
+        inner_.assign(inner, inner + entries);
+    }
+    ++solves_;
+    f.cholesky.factorize(f.columnMajor);
+    if (f.cholesky.info() != Eigen::Success)
         throw FatalError("CHOLMOD could not factorise the pressure matrix (not positive definite)");
-    x = cholesky.solve(b);
+    x = f.cholesky.solve(b);
     perf.iterations = 1;
     perf.finalResidual = normalisedResidual(A, b, x);
     return perf;

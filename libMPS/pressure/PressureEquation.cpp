@@ -35,9 +35,11 @@ void PressureEquation::numberUnknowns(const ParticleSet& particles, const Neighb
         dirichlet_[i] = particles.hasPressure(i) && particles.freeSurface[i];
 
     // blocks of unknowns connected through the matrix; each must reach a Dirichlet particle
-    std::vector<int> parent(n);
+    std::vector<int>& parent = parent_;
+    parent.resize(n);
     std::iota(parent.begin(), parent.end(), 0);
-    std::vector<std::uint8_t> anchored(n, 0);
+    std::vector<std::uint8_t>& anchored = anchored_;
+    anchored.assign(n, 0);
     for (std::size_t i = 0; i < n; ++i)
     {
         if (!particles.hasPressure(i) || dirichlet_[i]) continue;
@@ -51,8 +53,10 @@ void PressureEquation::numberUnknowns(const ParticleSet& particles, const Neighb
                 parent[findRoot(parent, static_cast<int>(i))] = findRoot(parent, j);
         }
     }
-    std::vector<std::uint8_t> rootAnchored(n, 0);
-    std::vector<int> lowest(n, -1);
+    std::vector<std::uint8_t>& rootAnchored = rootAnchored_;
+    rootAnchored.assign(n, 0);
+    std::vector<int>& lowest = lowest_;
+    lowest.assign(n, -1);
     for (std::size_t i = 0; i < n; ++i)
     {
         if (!particles.hasPressure(i) || dirichlet_[i]) continue;
@@ -84,43 +88,86 @@ void PressureEquation::numberUnknowns(const ParticleSet& particles, const Neighb
         }
 }
 
-void PressureEquation::assemble(const ParticleSet& particles, const NeighbourList& list,
-                                const kernel::PairWeights& weights, scalar dt)
+// One row per unknown, written straight into the compressed-row arrays: a counting pass, then
+// a filling pass, both over rows in parallel; each row's columns sorted as Eigen requires.
+void PressureEquation::assembleMatrix(const ParticleSet& particles, const NeighbourList& list,
+                                      const kernel::PairWeights& weights, scalar dt)
 {
     const std::size_t rows = particleOfRow_.size();
     const std::vector<scalar>& w = weights.laplacian;
     const scalar coefficient =
         2.0 * kernel_.dimension() / (kernel_.lambda() * kernel_.n0Laplacian());
     const scalar n0 = kernel_.n0();
+    auto coupled = [&](std::size_t k) {
+        return w[k] > 0 && particles.hasPressure(static_cast<std::size_t>(list.index[k]));
+    };
 
-    triplets_.clear();
-    b_.resize(static_cast<Eigen::Index>(rows));
+    rowStart_.resize(rows + 1);
+    rowStart_[0] = 0;
+#pragma omp parallel for schedule(static)
     for (std::size_t r = 0; r < rows; ++r)
     {
         const int i = particleOfRow_[r];
+        int entries = 1; // the diagonal
+        for (std::size_t k = list.begin(i); k < list.end(i); ++k)
+            entries += coupled(k) && row_[list.index[k]] >= 0;
+        rowStart_[r + 1] = entries;
+    }
+    for (std::size_t r = 0; r < rows; ++r) rowStart_[r + 1] += rowStart_[r];
+
+    const auto size = static_cast<Eigen::Index>(rows);
+    A_.resize(size, size);
+    A_.resizeNonZeros(rowStart_[rows]);
+    std::copy(rowStart_.begin(), rowStart_.end(), A_.outerIndexPtr());
+    int* column = A_.innerIndexPtr();
+    scalar* value = A_.valuePtr();
+    b_.resize(size);
+#pragma omp parallel for schedule(static)
+    for (std::size_t r = 0; r < rows; ++r)
+    {
+        const int i = particleOfRow_[r];
+        int e = rowStart_[r];
         scalar diagonal = 0;
         for (std::size_t k = list.begin(i); k < list.end(i); ++k)
         {
-            const int j = list.index[k];
-            if (w[k] <= 0 || !particles.hasPressure(j)) continue;
+            if (!coupled(k)) continue;
             const scalar a = coefficient * w[k];
             diagonal += a;
-            if (row_[j] >= 0) triplets_.emplace_back(static_cast<int>(r), row_[j], -a);
+            if (row_[list.index[k]] < 0) continue; // Dirichlet neighbour: diagonal only
+            column[e] = row_[list.index[k]];
+            value[e] = -a;
+            ++e;
         }
-        triplets_.emplace_back(static_cast<int>(r), static_cast<int>(r), diagonal);
+        column[e] = static_cast<int>(r);
+        value[e] = diagonal;
+        // insertion sort of the row by column (a dozen entries)
+        for (int a = rowStart_[r] + 1; a < rowStart_[r + 1]; ++a)
+            for (int c = a; c > rowStart_[r] && column[c - 1] > column[c]; --c)
+            {
+                std::swap(column[c - 1], column[c]);
+                std::swap(value[c - 1], value[c]);
+            }
         b_[static_cast<Eigen::Index>(r)] =
             relaxation_ * rho_ / (dt * dt) * (particles.numberDensity[i] - n0) / n0;
     }
-    A_.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(rows));
-    A_.setFromTriplets(triplets_.begin(), triplets_.end());
 }
 
 SolverPerformance PressureEquation::solve(ParticleSet& particles, const NeighbourList& list,
                                           const kernel::PairWeights& weights, scalar dt)
 {
-    numberUnknowns(particles, list, weights.laplacian);
     assemble(particles, list, weights, dt);
+    return solveAssembled(particles);
+}
 
+void PressureEquation::assemble(const ParticleSet& particles, const NeighbourList& list,
+                                const kernel::PairWeights& weights, scalar dt)
+{
+    numberUnknowns(particles, list, weights.laplacian);
+    assembleMatrix(particles, list, weights, dt);
+}
+
+SolverPerformance PressureEquation::solveAssembled(ParticleSet& particles)
+{
     const std::size_t rows = particleOfRow_.size();
     x_.resize(static_cast<Eigen::Index>(rows));
     for (std::size_t r = 0; r < rows; ++r)

@@ -28,6 +28,11 @@ public:
     /// particles.pressure (0 on the surface and on dummy particles).
     SolverPerformance solve(ParticleSet& particles, const NeighbourList& list,
                             const kernel::PairWeights& weights, scalar dt);
+    /// The two halves of solve: number the unknowns and build A and b ...
+    void assemble(const ParticleSet& particles, const NeighbourList& list,
+                  const kernel::PairWeights& weights, scalar dt);
+    /// ... then solve A p = b from the particles' pressure as the first guess.
+    SolverPerformance solveAssembled(ParticleSet& particles);
 
     /// The matrix and right-hand side of the last solve (for tests and diagnostics).
     const SparseMatrix& matrix() const { return A_; }
@@ -40,8 +45,8 @@ public:
 private:
     void numberUnknowns(const ParticleSet& particles, const NeighbourList& list,
                         const std::vector<scalar>& w);
-    void assemble(const ParticleSet& particles, const NeighbourList& list,
-                  const kernel::PairWeights& weights, scalar dt);
+    void assembleMatrix(const ParticleSet& particles, const NeighbourList& list,
+                        const kernel::PairWeights& weights, scalar dt);
 
     const kernel::Kernel& kernel_;
     scalar rho_;
@@ -56,7 +61,10 @@ private:
     SparseMatrix A_;
     VectorX b_;
     VectorX x_;
-    std::vector<Eigen::Triplet<scalar>> triplets_;
+    std::vector<int> rowStart_;
+    // work arrays of numberUnknowns, kept between steps
+    std::vector<int> parent_, lowest_;
+    std::vector<std::uint8_t> anchored_, rootAnchored_;
 };
 
 } // namespace mps::pressure

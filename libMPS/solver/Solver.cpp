@@ -113,7 +113,12 @@ Solver::Solver(const io::Case& caseDir, ParticleSet particles)
     std::cout << "Selecting position update " << update << std::endl;
 
     const io::Dictionary solution = caseDir.readDict("system/mpsSolution");
-    solution.checkKeywords({"pressure", "freeSurface", "collision", "wallRepulsion"});
+    solution.checkKeywords(
+        {"pressure", "freeSurface", "collision", "wallRepulsion", "reorderInterval"});
+    reorderInterval_ = solution.getOrDefault<label>("reorderInterval", 10);
+    if (reorderInterval_ < 0)
+        solution.fatal("reorderInterval must be 0 (never) or a number of steps",
+                       solution.entry("reorderInterval").line);
     const io::Dictionary& pressureDict = solution.subDict("pressure");
     pressureDict.checkKeywords({"solver", "preconditioner", "tolerance", "maxIter", "clampNegative",
                                "relaxation"});
@@ -163,8 +168,9 @@ Solver::Solver(const io::Case& caseDir, ParticleSet particles)
     escaped_ = particles_.count(ParticleType::inactive);
 }
 
-void Solver::step(scalar dt)
+void Solver::step(scalar dt, label timeIndex)
 {
+    reorder(timeIndex);
     findNeighbours();
     predict(dt);
     collide(dt);
@@ -175,6 +181,15 @@ void Solver::step(scalar dt)
     correct(dt);
     removeEscaped();
     checkSolution(dt);
+}
+
+// Sorting by cell changes no physics, only where each particle sits in memory.
+void Solver::reorder(label timeIndex)
+{
+    if (reorderInterval_ == 0 || timeIndex % reorderInterval_ != 0) return;
+    PhaseTimer::Scope scope(timer_, "reordering");
+    cellList_.cellOrder(particles_, kernel_.maxRadius(), order_);
+    particles_.permute(order_, reorderScratch_);
 }
 
 void Solver::findNeighbours()
@@ -227,8 +242,12 @@ void Solver::detectFreeSurface()
 
 void Solver::solvePressure(scalar dt)
 {
+    {
+        PhaseTimer::Scope scope(timer_, "pressure assembly");
+        pressureEquation_->assemble(particles_, neighbours_, weights_, dt);
+    }
     PhaseTimer::Scope scope(timer_, "pressure solve");
-    lastSolve_ = pressureEquation_->solve(particles_, neighbours_, weights_, dt);
+    lastSolve_ = pressureEquation_->solveAssembled(particles_);
 }
 
 // v^{n+1} = v* - dt/rho <grad p^{n+1}>                                 [eq. 5]

@@ -3,6 +3,7 @@
 // model chosen once from the case's dictionaries before the time loop.
 //
 // One step, as in the paper:
+//   reorder               every few steps, sort the particles by cell (memory locality only)
 //   findNeighbours        cell list at r^n
 //   predict               v* = v^n + dt (g + nu lap v^n + f_wall), r* = r^n + dt v*  (eqs. 2, 3, 16)
 //   collide               collision model on v*, r*                                  (§4.2)
@@ -52,8 +53,10 @@ class Solver
 public:
     Solver(const io::Case& caseDir, ParticleSet particles);
 
-    /// Advance the particles by dt.
-    void step(scalar dt);
+    /// Advance the particles by dt; timeIndex (the number of the step being taken) decides
+    /// when the particles are reordered, so that a restarted run reorders as the
+    /// uninterrupted one did.
+    void step(scalar dt, label timeIndex);
 
     /// The largest stable step under eqs. (12)-(14) at maxCo.
     scalar stableDeltaT(scalar maxCo) const;
@@ -65,9 +68,12 @@ public:
     const pressure::SolverPerformance& lastSolve() const { return lastSolve_; }
     label escapedParticles() const { return escaped_; }
     const PhaseTimer& timer() const { return timer_; }
+    /// The same timer, for the application to add its own phases (output).
+    PhaseTimer& timer() { return timer_; }
 
 private:
     // The verbs of one step
+    void reorder(label timeIndex);
     void findNeighbours();
     void predict(scalar dt);
     void collide(scalar dt);
@@ -98,6 +104,9 @@ private:
     vectorField positionOld_, velocityOld_, velocityStar_, work_;
     pressure::SolverPerformance lastSolve_;
     label escaped_ = 0;
+    label reorderInterval_ = 10;
+    std::vector<int> order_;
+    ParticleSet reorderScratch_;
     PhaseTimer timer_;
 };
 

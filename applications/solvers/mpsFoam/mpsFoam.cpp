@@ -96,7 +96,7 @@ int main(int argc, char* argv[])
                       << std::endl;
             try
             {
-                solver.step(time.deltaT());
+                solver.step(time.deltaT(), time.timeIndex());
             }
             catch (const mps::FatalError& error)
             {
@@ -117,11 +117,14 @@ int main(int argc, char* argv[])
                                                   solver.particles().freeSurface.end(), 1)
                       << " on the free surface\n";
 
-            functions.execute(solver.particles(), time.writeTime());
-            if (time.writeTime())
             {
-                writeSolution(time, solver, vtk);
-                lastWritten = time.timeName();
+                mps::solver::PhaseTimer::Scope output(solver.timer(), "output");
+                functions.execute(solver.particles(), time.writeTime());
+                if (time.writeTime())
+                {
+                    writeSolution(time, solver, vtk);
+                    lastWritten = time.timeName();
+                }
             }
             std::cout << mps::executionTimeLine() << "\n" << std::endl;
             progress.update(time.value());

@@ -57,3 +57,67 @@ TEST(CellList, threeDimensions)
             brute += j != i && (p.position[j] - p.position[i]).norm() < 0.15;
     EXPECT_EQ(list.pairs(), brute);
 }
+
+TEST(CellList, cellOrderSortsByCellAndPermuteKeepsEachParticleWhole)
+{
+    std::mt19937 random(3);
+    std::uniform_real_distribution<scalar> u(0, 1);
+    ParticleSet p;
+    for (int i = 0; i < 500; ++i)
+    {
+        p.add(Vector(u(random), u(random), 0), i % 9 == 0 ? ParticleType::inactive
+                                                          : ParticleType::fluid, 1000 + i);
+        p.velocity.back() = Vector(i, -i, 0);
+        p.pressure.back() = 10.0 * i;
+    }
+    const scalar radius = 0.1;
+    CellList cells(2);
+    std::vector<int> order;
+    cells.cellOrder(p, radius, order);
+    ASSERT_EQ(order.size(), p.size());
+    std::vector<int> sortedOrder = order;
+    std::sort(sortedOrder.begin(), sortedOrder.end());
+    for (std::size_t k = 0; k < sortedOrder.size(); ++k) ASSERT_EQ(sortedOrder[k], int(k));
+
+    const ParticleSet before = p;
+    ParticleSet scratch;
+    p.permute(order, scratch);
+    // each particle's fields travel together, identified by id
+    for (std::size_t k = 0; k < p.size(); ++k)
+    {
+        const auto old = static_cast<std::size_t>(order[k]);
+        EXPECT_EQ(p.id[k], before.id[old]);
+        EXPECT_EQ(p.position[k], before.position[old]);
+        EXPECT_EQ(p.velocity[k], before.velocity[old]);
+        EXPECT_EQ(p.pressure[k], before.pressure[old]);
+        EXPECT_EQ(p.type[k], before.type[old]);
+    }
+    // active particles come in cell order (x fastest, then y), inactive ones last
+    Vector lo = Vector::Constant(1e9);
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (p.type[i] != ParticleType::inactive) lo = lo.cwiseMin(p.position[i]);
+    const long nx = 10 + 1;
+    auto cell = [&](const Vector& r) {
+        return static_cast<long>((r.y() - lo.y()) / radius) * nx +
+               static_cast<long>((r.x() - lo.x()) / radius);
+    };
+    bool inactiveSeen = false;
+    long previous = -1;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        if (p.type[i] == ParticleType::inactive)
+        {
+            inactiveSeen = true;
+            continue;
+        }
+        EXPECT_FALSE(inactiveSeen) << "active particle after an inactive one at " << i;
+        EXPECT_GE(cell(p.position[i]), previous) << "at " << i;
+        previous = cell(p.position[i]);
+    }
+
+    // the neighbours found after reordering are the same particles
+    NeighbourList a, b;
+    cells.build(before, radius, a);
+    cells.build(p, radius, b);
+    EXPECT_EQ(a.pairs(), b.pairs());
+}

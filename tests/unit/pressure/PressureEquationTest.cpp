@@ -105,3 +105,57 @@ TEST(PressureEquation, floatingBlockIsPinned)
         EXPECT_TRUE(std::isfinite(v));
     }
 }
+
+TEST(PressureEquation, matrixRowsAreSortedAndMatchTheTripletAssembly)
+{
+    System s(squeezedBlock());
+    pressure::CholmodSolver cholmod;
+    pressure::PressureEquation ppe(s.kernel, rho, 1.0, false, cholmod);
+    ppe.assemble(s.particles, s.list, s.weights, dt);
+    const pressure::SparseMatrix& A = ppe.matrix();
+    ASSERT_TRUE(A.isCompressed());
+    for (Eigen::Index r = 0; r < A.outerSize(); ++r)
+        for (int e = A.outerIndexPtr()[r] + 1; e < A.outerIndexPtr()[r + 1]; ++e)
+            ASSERT_LT(A.innerIndexPtr()[e - 1], A.innerIndexPtr()[e]) << "row " << r;
+    // the same matrix built entry by entry from its definition (eq. 10)
+    const auto& rows = ppe.particleOfRow();
+    std::vector<int> rowOf(s.particles.size(), -1);
+    for (std::size_t r = 0; r < rows.size(); ++r) rowOf[rows[r]] = static_cast<int>(r);
+    const scalar c = 2.0 * 2 / (s.kernel.lambda() * s.kernel.n0Laplacian());
+    std::vector<Eigen::Triplet<scalar>> entries;
+    for (std::size_t r = 0; r < rows.size(); ++r)
+        for (std::size_t k = s.list.begin(rows[r]); k < s.list.end(rows[r]); ++k)
+        {
+            const int j = s.list.index[k];
+            if (s.weights.laplacian[k] <= 0 || !s.particles.hasPressure(j)) continue;
+            entries.emplace_back(int(r), int(r), c * s.weights.laplacian[k]);
+            if (rowOf[j] >= 0) entries.emplace_back(int(r), rowOf[j], -c * s.weights.laplacian[k]);
+        }
+    pressure::SparseMatrix expected(A.rows(), A.cols());
+    expected.setFromTriplets(entries.begin(), entries.end());
+    EXPECT_LT((pressure::SparseMatrix(A - expected)).norm(), 1e-12 * expected.norm());
+}
+
+TEST(CholmodSolver, reusesTheSymbolicAnalysisWhileThePatternStaysTheSame)
+{
+    System s(squeezedBlock());
+    pressure::CholmodSolver cholmod;
+    pressure::PressureEquation ppe(s.kernel, rho, 1.0, false, cholmod);
+    ppe.assemble(s.particles, s.list, s.weights, dt);
+    pressure::SparseMatrix A = ppe.matrix();
+    const pressure::VectorX b = ppe.source();
+    pressure::VectorX x1 = pressure::VectorX::Zero(b.size()), x2 = x1, x3 = x1;
+    cholmod.solve(A, b, x1);
+    EXPECT_EQ(cholmod.symbolicReuses(), 0);
+    // same pattern, other values: numeric factorisation only, and still exact
+    A *= 2.0;
+    EXPECT_LT(cholmod.solve(A, b, x2).finalResidual, 1e-12);
+    EXPECT_EQ(cholmod.symbolicReuses(), 1);
+    EXPECT_LT((2.0 * x2 - x1).norm(), 1e-10 * x1.norm());
+    // another pattern: analysed afresh
+    pressure::SparseMatrix B = A;
+    B.prune([](Eigen::Index r, Eigen::Index c, scalar) { return r == c || (r + c) % 5 != 0; });
+    EXPECT_LT(cholmod.solve(B, b, x3).finalResidual, 1e-12);
+    EXPECT_EQ(cholmod.symbolicReuses(), 1);
+    EXPECT_EQ(cholmod.solves(), 3);
+}
