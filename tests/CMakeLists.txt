@@ -26,6 +26,7 @@ mps_unit_test(testFunctionObjects unit/functionObjects/FunctionObjectsTest.cpp)
 # Regression tests: coarse tutorial runs (seconds each), labelled "regression"; the same
 # cases at full resolution are labelled "validation".
 add_executable(testTutorials regression/TutorialTest.cpp regression/BadInputTest.cpp
+                             regression/DamBreakTest.cpp
                              regression/CaseRunner.cpp regression/main.cpp)
 target_link_libraries(testTutorials PRIVATE MPS GTest::gtest)
 target_compile_definitions(testTutorials PRIVATE
@@ -43,3 +44,7 @@ mps_tutorial_test(regression.signals "RegressionSignals.*" regression)
 mps_tutorial_test(regression.badInput "*RegressionBadInput*" regression)
 mps_tutorial_test(regression.blowUp "RegressionBlowUp.*" regression)
 mps_tutorial_test(regression.kill "RegressionKill.*" regression)
+mps_tutorial_test(regression.damBreak "RegressionDamBreak.*" regression)
+mps_tutorial_test(regression.damBreakWithObstacle "RegressionDamBreakWithObstacle.*" regression)
+mps_tutorial_test(validation.damBreak "ValidationDamBreak.*" validation)
+mps_tutorial_test(validation.damBreakWithObstacle "ValidationDamBreakWithObstacle.*" validation)

@@ -96,4 +96,38 @@ std::pair<scalar, scalar> ProbeSeries::statistics(std::size_t k, scalar from) co
     return {mean, std::sqrt(std::max(0.0, sum2 / count - mean * mean))};
 }
 
+std::vector<std::vector<scalar>> readCsv(const fs::path& file)
+{
+    std::ifstream in(file);
+    if (!in) throw std::runtime_error("cannot read " + file.string());
+    std::vector<std::vector<scalar>> rows;
+    std::string line;
+    while (std::getline(in, line))
+    {
+        if (line.empty() || line[0] == '#') continue;
+        std::vector<scalar> row;
+        std::stringstream fields(line);
+        std::string field;
+        try
+        {
+            while (std::getline(fields, field, ',')) row.push_back(std::stod(field));
+        }
+        catch (const std::invalid_argument&)
+        {
+            continue; // the header
+        }
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+scalar interpolate(const std::vector<scalar>& xs, const std::vector<scalar>& ys, scalar x0)
+{
+    if (x0 <= xs.front()) return ys.front();
+    for (std::size_t k = 1; k < xs.size(); ++k)
+        if (x0 <= xs[k])
+            return ys[k - 1] + (ys[k] - ys[k - 1]) * (x0 - xs[k - 1]) / (xs[k] - xs[k - 1]);
+    return ys.back();
+}
+
 } // namespace mps::test

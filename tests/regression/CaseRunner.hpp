@@ -44,4 +44,10 @@ struct ProbeSeries
 };
 ProbeSeries readProbes(const std::filesystem::path& file);
 
+/// The numeric rows of a CSV file ('#' comment lines and a header line are skipped).
+std::vector<std::vector<scalar>> readCsv(const std::filesystem::path& file);
+
+/// Linear interpolation of y(x) at x0 from increasing xs (clamped at the ends).
+scalar interpolate(const std::vector<scalar>& xs, const std::vector<scalar>& ys, scalar x0);
+
 } // namespace mps::test

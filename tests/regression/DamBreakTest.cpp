@@ -1,0 +1,233 @@
+// The dam-break tutorials against the experiments in their experiment/ folders.
+//   Regression (coarse, seconds): the Zhou et al. 1999 front reaches the downstream wall when
+//   the experiment's pressure starts to rise; the Koshizuka et al. 1995 front follows that
+//   experiment up to the obstacle; no particle is lost.
+//   Validation (the tutorials' own spacing): the Zhou wall pressure's first and second peaks;
+//   the obstacle case's front against Martin & Moyce 1952.
+// Dimensionless time T = t sqrt(2g/L) (= t sqrt(g/H) for the Zhou case), front X = x/L,
+// pressure P = p/(rho g H).
+
+#include "CaseRunner.hpp"
+#include "io/Time.hpp"
+#include "io/TimeDirectory.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace fs = std::filesystem;
+using namespace mps;
+
+namespace {
+
+constexpr scalar g = 9.81, rho = 1000;
+
+/// Zhou et al. 1999: column L = 1.2 m long, H = 0.6 m high; downstream wall at x = 3.22 m.
+constexpr scalar zhouL = 1.2, zhouH = 0.6, zhouWall = 3.22;
+/// Koshizuka et al. 1995: column L = 0.146 m wide; the obstacle's upstream face at x = 2L.
+constexpr scalar koshizukaL = 0.146, obstacleFace = 0.292;
+
+scalar zhouT(scalar t) { return t * std::sqrt(2 * g / zhouL); }
+scalar koshizukaT(scalar t) { return t * std::sqrt(2 * g / koshizukaL); }
+
+fs::path functionObjectFile(const fs::path& caseDir, const std::string& name,
+                            const std::string& file)
+{
+    return caseDir / "postProcessing" / name / "0" / file;
+}
+
+/// Number of fluid particles in the case's time directory.
+label fluidParticles(const fs::path& caseDir, const std::string& time)
+{
+    return io::readTimeDirectory(caseDir, time).count(ParticleType::fluid);
+}
+
+/// The latest time directory of a case.
+std::string latestTime(const fs::path& caseDir)
+{
+    return io::Time::listTimes(caseDir).back().name;
+}
+
+/// Run createParticles and mpsFoam on a case (a fatal failure if either fails).
+void runCase(const fs::path& caseDir)
+{
+    ASSERT_EQ(test::runApplication(caseDir, "createParticles"), 0);
+    ASSERT_EQ(test::runApplication(caseDir, "mpsFoam"), 0) << "see " << caseDir / "log.mpsFoam";
+}
+
+/// T at which the front first reaches x (or -1).
+scalar arrival(const test::ProbeSeries& front, scalar x)
+{
+    for (std::size_t k = 0; k < front.time.size(); ++k)
+        if (front.values[k][0] >= x) return zhouT(front.time[k]);
+    return -1;
+}
+
+/// The simulated front, as (T, X), for the obstacle case.
+std::pair<std::vector<scalar>, std::vector<scalar>> koshizukaFront(const fs::path& caseDir)
+{
+    const auto front = test::readProbes(functionObjectFile(caseDir, "surgeFront", "surgeFront.dat"));
+    std::vector<scalar> T, X;
+    for (std::size_t k = 0; k < front.time.size(); ++k)
+    {
+        T.push_back(koshizukaT(front.time[k]));
+        X.push_back(front.values[k][0] / koshizukaL);
+    }
+    return {T, X};
+}
+
+/// Deviation of the simulated front from measured (T, X) points with X <= 2 (up to the
+/// obstacle) inside the simulated time: largest relative |dX|/X and RMS of dX (in L).
+struct FrontDeviation
+{
+    scalar largestRelative = 0;
+    scalar rms = 0;
+    std::size_t points = 0;
+};
+FrontDeviation frontDeviation(const std::pair<std::vector<scalar>, std::vector<scalar>>& sim,
+                              const fs::path& measured)
+{
+    FrontDeviation d;
+    scalar sum2 = 0;
+    for (const auto& row : test::readCsv(measured))
+    {
+        const scalar T = row[0], X = row[1];
+        if (X > 2.0 || T < sim.first.front() || T > sim.first.back()) continue;
+        const scalar dX = test::interpolate(sim.first, sim.second, T) - X;
+        d.largestRelative = std::max(d.largestRelative, std::abs(dX) / X);
+        sum2 += dX * dX;
+        ++d.points;
+    }
+    d.rms = d.points > 0 ? std::sqrt(sum2 / static_cast<scalar>(d.points)) : 0;
+    return d;
+}
+
+fs::path experiment(const std::string& tutorial, const std::string& file)
+{
+    return fs::path(MPS_SOURCE_DIR) / "tutorials" / tutorial / "experiment" / file;
+}
+
+} // namespace
+
+TEST(RegressionDamBreak, frontReachesTheDownstreamWallWhenTheMeasuredPressureRises)
+{
+    // L0 = 0.02 m (1800 fluid particles), the tutorial's step; 0.75 s is T = 3.0
+    const fs::path caseDir = test::copyTutorial("damBreak", "damBreak-coarse");
+    test::setEntry(caseDir / "constant" / "particleProperties", "L0", "0.02");
+    test::setEntry(caseDir / "system" / "controlDict", "endTime", "0.75");
+    test::setEntry(caseDir / "system" / "controlDict", "writeInterval", "0.25");
+    runCase(caseDir);
+    if (HasFatalFailure()) return;
+
+    const auto front = test::readProbes(functionObjectFile(caseDir, "surgeFront", "surgeFront.dat"));
+    // fluid particle centres stop about L0 short of the wall face
+    const scalar T = arrival(front, zhouWall - 1.5 * 0.02);
+    std::cout << "front at the wall at T = " << T << " (experiment: pressure rise at 2.49)\n";
+    EXPECT_GE(T, 2.3);
+    EXPECT_LE(T, 2.8);
+    EXPECT_EQ(fluidParticles(caseDir, latestTime(caseDir)), fluidParticles(caseDir, "0"));
+}
+
+TEST(RegressionDamBreakWithObstacle, frontWithinTenPercentOfTheExperimentsUpToTheObstacle)
+{
+    // L0 = 0.008 m (about 650 fluid particles); the front meets the obstacle at t = 0.14 s
+    const fs::path caseDir = test::copyTutorial("damBreakWithObstacle", "obstacle-coarse");
+    test::setEntry(caseDir / "constant" / "particleProperties", "L0", "0.008");
+    test::setEntry(caseDir / "system" / "controlDict", "endTime", "0.2");
+    test::setEntry(caseDir / "system" / "controlDict", "writeInterval", "0.1");
+    runCase(caseDir);
+    if (HasFatalFailure()) return;
+
+    const auto sim = koshizukaFront(caseDir);
+    const auto koshizuka =
+        frontDeviation(sim, experiment("damBreakWithObstacle", "koshizuka_1995_exp_front_openmps.csv"));
+    const auto martinMoyce = frontDeviation(
+        sim, experiment("damBreakWithObstacle", "martin_moyce_1952_n2_2_a2.25in_front.csv"));
+    std::cout << "front up to the obstacle: Koshizuka 1995 largest deviation "
+              << koshizuka.largestRelative << " of X, RMS " << koshizuka.rms
+              << " L; Martin & Moyce largest " << martinMoyce.largestRelative << ", RMS "
+              << martinMoyce.rms << " L\n";
+    ASSERT_GE(koshizuka.points, 3u);
+    ASSERT_GE(martinMoyce.points, 3u);
+    EXPECT_LT(martinMoyce.largestRelative, 0.10);
+    EXPECT_LT(koshizuka.largestRelative, 0.10);
+    EXPECT_GE(sim.second.back(), obstacleFace / koshizukaL - 0.1) << "front never reached the obstacle";
+    EXPECT_EQ(fluidParticles(caseDir, latestTime(caseDir)), fluidParticles(caseDir, "0"));
+}
+
+namespace {
+
+/// Moving average of P over a window of width T (the experiment is a filtered signal too).
+std::vector<scalar> smoothed(const std::vector<scalar>& T, const std::vector<scalar>& P,
+                             scalar width)
+{
+    std::vector<scalar> out(P.size());
+    std::size_t lo = 0, hi = 0;
+    scalar sum = 0;
+    for (std::size_t k = 0; k < P.size(); ++k)
+    {
+        while (hi < P.size() && T[hi] <= T[k] + width / 2) sum += P[hi++];
+        while (T[lo] < T[k] - width / 2) sum -= P[lo++];
+        out[k] = sum / static_cast<scalar>(hi - lo);
+    }
+    return out;
+}
+
+/// Largest value of P for T in [from, to], and where.
+std::pair<scalar, scalar> peak(const std::vector<scalar>& T, const std::vector<scalar>& P,
+                               scalar from, scalar to)
+{
+    std::pair<scalar, scalar> best{-1, 0};
+    for (std::size_t k = 0; k < P.size(); ++k)
+        if (T[k] >= from && T[k] <= to && P[k] > best.first) best = {P[k], T[k]};
+    return best;
+}
+
+} // namespace
+
+TEST(ValidationDamBreak, wallPressureHasTheMeasuredFirstImpactAndASecondPeak)
+{
+    const fs::path caseDir = test::copyTutorial("damBreak", "damBreak-validation");
+    test::setEntry(caseDir / "system" / "controlDict", "writeInterval", "0.5");
+    runCase(caseDir);
+    if (HasFatalFailure()) return;
+
+    const auto probe = test::readProbes(functionObjectFile(caseDir, "probes", "p"));
+    std::vector<scalar> T, P;
+    for (std::size_t k = 0; k < probe.time.size(); ++k)
+    {
+        T.push_back(zhouT(probe.time[k]));
+        P.push_back(probe.values[k][0] / (rho * g * zhouH));
+    }
+    const auto Ps = smoothed(T, P, 0.1);
+    // the experiment (Buchner 2002): rise at T = 2.49, first peak 0.69 at T = 2.77, a plateau
+    // near 0.55, the second peak 0.88 at T = 5.83 when the overturning wave returns
+    const auto first = peak(T, Ps, 2.3, 3.5);
+    const auto plateau = peak(T, Ps, 4.0, 5.0);
+    const auto second = peak(T, Ps, 5.0, 7.5);
+    std::cout << "first impact " << first.first << " at T = " << first.second << "; plateau max "
+              << plateau.first << "; second peak " << second.first << " at T = " << second.second
+              << "\n";
+    EXPECT_GE(first.first, 0.5);
+    EXPECT_LE(first.first, 0.9);
+    EXPECT_GT(second.first, 1.2 * plateau.first) << "no second peak above the plateau";
+    EXPECT_EQ(fluidParticles(caseDir, latestTime(caseDir)), fluidParticles(caseDir, "0"));
+}
+
+TEST(ValidationDamBreakWithObstacle, frontWithinFivePercentOfMartinMoyceUpToTheObstacle)
+{
+    const fs::path caseDir = test::copyTutorial("damBreakWithObstacle", "obstacle-validation");
+    test::setEntry(caseDir / "system" / "controlDict", "endTime", "0.2");
+    test::setEntry(caseDir / "system" / "controlDict", "writeInterval", "0.1");
+    runCase(caseDir);
+    if (HasFatalFailure()) return;
+
+    const auto sim = koshizukaFront(caseDir);
+    const auto martinMoyce = frontDeviation(
+        sim, experiment("damBreakWithObstacle", "martin_moyce_1952_n2_2_a2.25in_front.csv"));
+    std::cout << "front up to the obstacle: Martin & Moyce RMS " << martinMoyce.rms
+              << " L over " << martinMoyce.points << " points\n";
+    ASSERT_GE(martinMoyce.points, 3u);
+    EXPECT_LT(martinMoyce.rms, 0.05);
+}
