@@ -29,9 +29,11 @@ void Kernel::weigh(const NeighbourList& list, PairWeights& weights) const
     for (std::size_t k = 0; k < pairs; ++k)
     {
         const scalar r = list.distance[k];
-        weights.numberDensity[k] = w(r, reN_);
-        weights.gradient[k] = w(r, reGrad_);
-        weights.laplacian[k] = w(r, reLap_);
+        const scalar wN = w(r, reN_);
+        weights.numberDensity[k] = wN;
+        // equal radii (the usual 2.1 L0 for all three) share one evaluation
+        weights.gradient[k] = reGrad_ == reN_ ? wN : w(r, reGrad_);
+        weights.laplacian[k] = reLap_ == reN_ ? wN : w(r, reLap_);
     }
 }
 

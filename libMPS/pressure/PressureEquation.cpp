@@ -30,26 +30,34 @@ void PressureEquation::numberUnknowns(const ParticleSet& particles, const Neighb
                                       const std::vector<scalar>& w)
 {
     const std::size_t n = particles.size();
-    dirichlet_.assign(n, 0);
+    dirichlet_.resize(n);
+#pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
         dirichlet_[i] = particles.hasPressure(i) && particles.freeSurface[i];
+    auto unknown = [&](std::size_t i) { return particles.hasPressure(i) && !dirichlet_[i]; };
 
     // blocks of unknowns connected through the matrix; each must reach a Dirichlet particle
+    std::vector<std::uint8_t>& anchored = anchored_;
+    anchored.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        anchored[i] = 0;
+        if (!unknown(i)) continue;
+        for (std::size_t k = list.begin(i); k < list.end(i) && !anchored[i]; ++k)
+            anchored[i] = w[k] > 0 && particles.hasPressure(list.index[k]) && dirichlet_[list.index[k]];
+    }
     std::vector<int>& parent = parent_;
     parent.resize(n);
     std::iota(parent.begin(), parent.end(), 0);
-    std::vector<std::uint8_t>& anchored = anchored_;
-    anchored.assign(n, 0);
     for (std::size_t i = 0; i < n; ++i)
     {
-        if (!particles.hasPressure(i) || dirichlet_[i]) continue;
+        if (!unknown(i)) continue;
         for (std::size_t k = list.begin(i); k < list.end(i); ++k)
         {
             const int j = list.index[k];
-            if (w[k] <= 0 || !particles.hasPressure(j)) continue;
-            if (dirichlet_[j])
-                anchored[i] = 1;
-            else
+            // each pair is in both rows: join it once
+            if (static_cast<std::size_t>(j) < i && w[k] > 0 && unknown(j))
                 parent[findRoot(parent, static_cast<int>(i))] = findRoot(parent, j);
         }
     }
