@@ -266,8 +266,10 @@ void Solver::correct(scalar dt)
 
 void Solver::removeEscaped()
 {
+    const std::size_t n = particles_.size();
     label now = 0;
-    for (std::size_t i = 0; i < particles_.size(); ++i)
+#pragma omp parallel for schedule(static) reduction(+ : now)
+    for (std::size_t i = 0; i < n; ++i)
     {
         if (!particles_.isFluid(i)) continue;
         const Vector& r = particles_.position[i];
@@ -289,28 +291,38 @@ void Solver::removeEscaped()
 
 void Solver::checkSolution(scalar dt) const
 {
-    // a particle that jumps further than the kernel radius in one step has run away
+    // a particle that jumps further than the kernel radius in one step has run away; the
+    // first such particle (lowest index) is reported, whatever the number of threads
     const scalar limit = kernel_.maxRadius() / dt;
-    for (std::size_t i = 0; i < particles_.size(); ++i)
+    const std::size_t n = particles_.size();
+    std::size_t first = n;
+#pragma omp parallel for schedule(static) reduction(min : first)
+    for (std::size_t i = 0; i < n; ++i)
     {
         if (!particles_.isFluid(i)) continue;
         const Vector& r = particles_.position[i];
         const Vector& v = particles_.velocity[i];
         const bool finite = r.allFinite() && v.allFinite() && std::isfinite(particles_.pressure[i]);
-        if (finite && v.norm() <= limit) continue;
-        std::ostringstream s;
-        s << "the solution has diverged: particle id " << particles_.id[i] << " at (" << r.x()
-          << " " << r.y() << " " << r.z() << ") has velocity (" << v.x() << " " << v.y() << " "
-          << v.z() << ")" << (finite ? " faster than re/dt = " + std::to_string(limit) + " m/s"
-                                     : " (not finite)");
-        throw FatalError(s.str());
+        if (!finite || v.norm() > limit) first = std::min(first, i);
     }
+    if (first == n) return;
+    const Vector& r = particles_.position[first];
+    const Vector& v = particles_.velocity[first];
+    const bool finite = r.allFinite() && v.allFinite() && std::isfinite(particles_.pressure[first]);
+    std::ostringstream s;
+    s << "the solution has diverged: particle id " << particles_.id[first] << " at (" << r.x()
+      << " " << r.y() << " " << r.z() << ") has velocity (" << v.x() << " " << v.y() << " "
+      << v.z() << ")" << (finite ? " faster than re/dt = " + std::to_string(limit) + " m/s"
+                                 : " (not finite)");
+    throw FatalError(s.str());
 }
 
 scalar Solver::maxFluidSpeed() const
 {
+    const std::size_t n = particles_.size();
     scalar vmax = 0;
-    for (std::size_t i = 0; i < particles_.size(); ++i)
+#pragma omp parallel for schedule(static) reduction(max : vmax)
+    for (std::size_t i = 0; i < n; ++i)
         if (particles_.isFluid(i)) vmax = std::max(vmax, particles_.velocity[i].norm());
     return vmax;
 }

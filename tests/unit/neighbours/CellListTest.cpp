@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <random>
 
+#include <omp.h>
+
 using namespace mps;
 
 TEST(CellList, equalsBruteForceOnRandomPoints)
@@ -120,4 +122,28 @@ TEST(CellList, cellOrderSortsByCellAndPermuteKeepsEachParticleWhole)
     cells.build(before, radius, a);
     cells.build(p, radius, b);
     EXPECT_EQ(a.pairs(), b.pairs());
+}
+
+TEST(CellList, listsDoNotDependOnTheNumberOfThreads)
+{
+    std::mt19937 random(11);
+    std::uniform_real_distribution<scalar> u(0, 1);
+    ParticleSet p;
+    for (int i = 0; i < 3000; ++i)
+        p.add(Vector(u(random), u(random), 0), i % 5 == 0 ? ParticleType::dummy : ParticleType::fluid, i);
+    CellList cells(2);
+    const int threads = omp_get_max_threads();
+    NeighbourList reference;
+    omp_set_num_threads(1);
+    cells.build(p, 0.03, reference);
+    for (int t : {2, 3, 7})
+    {
+        omp_set_num_threads(t);
+        NeighbourList list;
+        cells.build(p, 0.03, list);
+        EXPECT_EQ(list.offset, reference.offset) << t << " threads";
+        EXPECT_EQ(list.index, reference.index) << t << " threads";
+        EXPECT_EQ(list.distance, reference.distance) << t << " threads";
+    }
+    omp_set_num_threads(threads);
 }
