@@ -8,6 +8,7 @@
 #include "io/Case.hpp"
 #include "io/TimeDirectory.hpp"
 #include "particles/ParticleGenerator.hpp"
+#include "pressure/CholmodSolver.hpp"
 #include "solver/Solver.hpp"
 
 #include <benchmark/benchmark.h>
@@ -110,6 +111,9 @@ void runDamBreak(benchmark::State& state, scalar L0, const std::string& solver,
     state.counters["PPEiter/step"] = static_cast<double>(iterations) / steps;
     for (const auto& [phase, seconds] : mps.timer().phases())
         state.counters["ms " + phase] = 1e3 * (seconds - before.seconds(phase)) / steps;
+    if (const auto* cholmod = dynamic_cast<const pressure::CholmodSolver*>(&mps.linearSolver()))
+        state.counters["symbolicReuse"] =
+            static_cast<double>(cholmod->symbolicReuses()) / static_cast<double>(cholmod->solves());
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
     state.counters["peakMB"] = static_cast<double>(usage.ru_maxrss) / 1024.0;

@@ -52,4 +52,10 @@ SolverPerformance CholmodSolver::solve(const SparseMatrix& A, const VectorX& b, 
     return perf;
 }
 
+std::string CholmodSolver::summary() const
+{
+    return "CHOLMOD: symbolic analysis reused in " + std::to_string(reuses_) + " of " +
+           std::to_string(solves_) + " solves (the matrix pattern was unchanged)";
+}
+
 } // namespace mps::pressure

@@ -18,6 +18,7 @@ public:
     CholmodSolver();
     ~CholmodSolver() override;
     SolverPerformance solve(const SparseMatrix& A, const VectorX& b, VectorX& x) override;
+    std::string summary() const override;
 
     /// Solves so far, and how many of them reused the previous symbolic analysis.
     label solves() const { return solves_; }

@@ -8,6 +8,7 @@
 
 #include <Eigen/Sparse>
 #include <memory>
+#include <string>
 
 namespace mps::pressure {
 
@@ -30,6 +31,9 @@ class LinearSolver
 public:
     virtual ~LinearSolver() = default;
     virtual SolverPerformance solve(const SparseMatrix& A, const VectorX& b, VectorX& x) = 0;
+
+    /// A line for the end of the log about the solves so far (empty if nothing to say).
+    virtual std::string summary() const { return {}; }
 
     /// Select from the pressure { solver ...; } dictionary.
     static std::unique_ptr<LinearSolver> New(const io::Dictionary& dict);

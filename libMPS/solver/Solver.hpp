@@ -66,6 +66,7 @@ public:
     const PhysicalProperties& properties() const { return properties_; }
     const kernel::Kernel& kernel() const { return kernel_; }
     const pressure::SolverPerformance& lastSolve() const { return lastSolve_; }
+    const pressure::LinearSolver& linearSolver() const { return *linearSolver_; }
     label escapedParticles() const { return escaped_; }
     const PhaseTimer& timer() const { return timer_; }
     /// The same timer, for the application to add its own phases (output).

@@ -26,6 +26,23 @@ def post(case, name, file):
     return mpspost.readTable(os.path.join(case, "postProcessing", name, "0", file))
 
 
+def smoothed(T, P, width=0.1):
+    """Moving average over a window of width T (the measured signal is filtered too);
+    the same as the validation test's."""
+    out = np.empty_like(P)
+    lo = hi = 0
+    total = 0.0
+    for k in range(len(P)):
+        while hi < len(P) and T[hi] <= T[k] + width / 2:
+            total += P[hi]
+            hi += 1
+        while T[lo] < T[k] - width / 2:
+            total -= P[lo]
+            lo += 1
+        out[k] = total / (hi - lo)
+    return out
+
+
 def windowMax(T, P, lo, hi):
     mask = (T >= lo) & (T <= hi)
     if not mask.any():
@@ -46,7 +63,8 @@ for v in variants:
     front = post(v, "surgeFront", "surgeFront.dat")
     Tf, X = front[:, 0] * timeScale, front[:, 1] / L
     ax.plot(Tf, X, color=colours[v], label=f"{v} MPS")
-    arrived = np.nonzero(front[:, 1] >= tankLength - L0)[0]
+    # fluid particle centres stop about L0 short of the wall face
+    arrived = np.nonzero(front[:, 1] >= tankLength - 1.5 * L0)[0]
     summary.append((v, "front at the wall, T", Tf[arrived[0]] if len(arrived) else float("nan")))
 ax.set_xlim(0, 3.5)
 ax.set_ylim(1, 2.9)
@@ -67,15 +85,20 @@ ax.plot(fluent["T"], fluent["P"], "k-", lw=0.8, alpha=0.6, label="VOF, Abdolmale
 for v in variants:
     probe = post(v, "probes", "p")
     Tp, P = probe[:, 0] * timeScale, probe[:, 1] / (rho * g * H)
-    ax.plot(Tp, P, color=colours[v], lw=0.7, label=f"{v} MPS")
-    rise = np.nonzero((Tp > 1.5) & (P >= 0.1))[0]
-    summary.append((v, "first pressure rise (P >= 0.1), T", Tp[rise[0]] if len(rise) else float("nan")))
-    T1, P1 = windowMax(Tp, P, 2.0, 4.5)
-    T2, P2 = windowMax(Tp, P, 5.0, 7.5)
-    summary += [(v, "first impact peak P", P1), (v, "first impact peak T", T1),
-                (v, "second peak P", P2), (v, "second peak T", T2)]
+    Ps = smoothed(Tp, P)
+    ax.plot(Tp, P, color=colours[v], lw=0.4, alpha=0.35)
+    ax.plot(Tp, Ps, color=colours[v], lw=1.2, label=f"{v} MPS (moving average over T = 0.1)")
+    rise = np.nonzero((Tp > 1.5) & (Ps >= 0.1))[0]
+    summary.append((v, "first pressure rise (averaged P >= 0.1), T",
+                    Tp[rise[0]] if len(rise) else float("nan")))
+    T1, P1 = windowMax(Tp, Ps, 2.3, 3.5)
+    Tq, Pq = windowMax(Tp, Ps, 4.0, 5.0)
+    T2, P2 = windowMax(Tp, Ps, 5.0, 7.5)
+    summary += [(v, "first impact peak P (2.3 <= T <= 3.5)", P1), (v, "first impact peak T", T1),
+                (v, "highest P for 4 <= T <= 5", Pq),
+                (v, "second peak P (5 <= T <= 7.5)", P2), (v, "second peak T", T2)]
 ax.set_xlim(0, 8)
-ax.set_ylim(-0.1, 2.0)
+ax.set_ylim(-0.1, 1.6)
 ax.set_xlabel(r"$T = t\sqrt{g/H}$")
 ax.set_ylabel(r"$P = p/\rho g H$ at (3.22, 0.16) m")
 ax.set_title("Wall pressure, Zhou et al. 1999 case")
@@ -115,5 +138,5 @@ print("|---|---|---|")
 for v, quantity, value in summary:
     print(f"| {v} | {quantity} | {value:.3f} |")
 print("\nExperiment (Buchner 2002): first rise T = 2.49, first impact P = 0.687 at T = 2.77, "
-      "second peak P = 0.877 at T = 5.83")
+      "plateau about 0.55, second peak P = 0.877 at T = 5.83")
 print("Wrote front.png, pressure.png, waterHeight.png, snapshots-*.png")

@@ -28,7 +28,22 @@ def post(case, name, file):
 
 mm = mpspost.readCsv(os.path.join(experiment, "martin_moyce_1952_n2_2_a2.25in_front.csv"))
 ko = mpspost.readCsv(os.path.join(experiment, "koshizuka_1995_exp_front_openmps.csv"))
+# published numerical fronts of the same case (Koshizuka & Oka 1996, Fig. 5)
+numerical = {
+    "MPS, Koshizuka & Oka 1996": mpspost.readCsv(
+        os.path.join(experiment, "koshizuka_oka_1996_mps_front_openmps.csv")),
+    "SOLA-VOF, Hirt & Nichols 1981": mpspost.readCsv(
+        os.path.join(experiment, "hirt_nichols_1981_solavof_front_openmps.csv")),
+}
 summary = []
+
+
+def deviationFromMartinMoyce(Tf, X):
+    """RMS and largest |X - X_MM| over the Martin & Moyce points up to the obstacle that the
+    curve covers."""
+    before = (mm["Z"] <= obstacleX / L) & (mm["T"] <= Tf[-1]) & (mm["T"] >= Tf[0])
+    d = np.interp(mm["T"][before], Tf, X) - mm["Z"][before]
+    return np.sqrt(np.mean(d ** 2)), np.max(np.abs(d))
 
 fig, ax = plt.subplots(figsize=(7, 4.5))
 T = np.linspace(0, 2.5, 50)
@@ -37,17 +52,19 @@ ax.plot(T, 1 + 2 * T, "k--", lw=1, label="Ritter 1892 (shallow water, upper boun
 ax.plot(mm["T"], mm["Z"], "ks", ms=4, label=r"Martin & Moyce 1952, $n^2 = 2$")
 ax.plot(ko["T"], ko["Z"], "k^", ms=4, mfc="none", label="Koshizuka et al. 1995, experiment")
 ax.axhline(obstacleX / L, color="grey", lw=0.8, ls=":", label="obstacle")
+for (name, curve), style in zip(numerical.items(), ("-.", ":")):
+    ax.plot(curve["T"], curve["Z"], color="grey", ls=style, lw=1.2, label=name)
+    rms, largest = deviationFromMartinMoyce(curve["T"], curve["Z"])
+    summary.append((name, "front RMS deviation from Martin & Moyce up to the obstacle [L]", rms))
+    summary.append((name, "largest deviation up to the obstacle [L]", largest))
 for v in variants:
     front = post(v, "surgeFront", "surgeFront.dat")
     Tf, X = front[:, 0] * timeScale, front[:, 1] / L
     ax.plot(Tf, X, color=colours[v], label=f"{v} MPS")
     # up to the obstacle, and only as far as the run got
-    before = (mm["Z"] <= obstacleX / L) & (mm["T"] <= Tf[-1])
-    simulated = np.interp(mm["T"][before], Tf, X)
-    rms = np.sqrt(np.mean((simulated - mm["Z"][before]) ** 2))
+    rms, largest = deviationFromMartinMoyce(Tf, X)
     summary.append((v, "front RMS deviation from Martin & Moyce up to the obstacle [L]", rms))
-    summary.append((v, "largest deviation up to the obstacle [L]",
-                    np.max(np.abs(simulated - mm["Z"][before]))))
+    summary.append((v, "largest deviation up to the obstacle [L]", largest))
 ax.set_xlim(0, 2.5)
 ax.set_ylim(1, 4)
 ax.set_xlabel(r"$T = t\sqrt{2g/L}$")

@@ -16,6 +16,7 @@
 #include <csignal>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 namespace {
 
@@ -87,7 +88,20 @@ int main(int argc, char* argv[])
                 time.requestWriteAndStop();
             }
             if (time.adjustTimeStep())
-                time.setDeltaT(std::min(solver.stableDeltaT(time.maxCo()), 1.2 * time.deltaT()));
+            {
+                const mps::scalar stable = solver.stableDeltaT(time.maxCo());
+                // a particle running away shrinks the step without end: stop instead
+                if (stable < 1e-6 * time.maxDeltaT())
+                {
+                    std::ostringstream message;
+                    message << "the solution has diverged: the Courant limit has cut deltaT to "
+                            << stable << " s (the fastest particle moves at "
+                            << solver.maxFluidSpeed() << " m/s) at time " << time.timeName()
+                            << "; the last written time " << lastWritten << " is intact";
+                    throw mps::FatalError(message.str());
+                }
+                time.setDeltaT(std::min(stable, 1.2 * time.deltaT()));
+            }
             const mps::scalar vMax = solver.maxFluidSpeed();
             time.advance();
             std::cout << "Courant Number max: "
@@ -132,6 +146,8 @@ int main(int argc, char* argv[])
 
         std::cout << "\n";
         solver.timer().report(std::cout);
+        if (const std::string summary = solver.linearSolver().summary(); !summary.empty())
+            std::cout << "\n" << summary << "\n";
         std::cout << "\nParticles deactivated (left the domain): " << solver.escapedParticles()
                   << "\nResults: " << caseDir.root().string() << "/VTK/" << caseDir.name()
                   << ".pvd (open in ParaView)\n\nEnd\n" << std::endl;
