@@ -49,9 +49,16 @@ std::string latestTime(const fs::path& caseDir)
     return io::Time::listTimes(caseDir).back().name;
 }
 
-/// Run createParticles and mpsFoam on a case (a fatal failure if either fails).
-void runCase(const fs::path& caseDir)
+/// A copy of a tutorial named name, with the given spacing (empty: the tutorial's), end time
+/// (empty: the tutorial's) and write interval, run through createParticles and mpsFoam (a
+/// fatal failure if either fails).
+void runTutorial(const std::string& tutorial, const std::string& name, const std::string& L0,
+                 const std::string& endTime, const std::string& writeInterval, fs::path& caseDir)
 {
+    caseDir = test::copyTutorial(tutorial, name);
+    if (!L0.empty()) test::setEntry(caseDir / "constant" / "particleProperties", "L0", L0);
+    if (!endTime.empty()) test::setEntry(caseDir / "system" / "controlDict", "endTime", endTime);
+    test::setEntry(caseDir / "system" / "controlDict", "writeInterval", writeInterval);
     ASSERT_EQ(test::runApplication(caseDir, "createParticles"), 0);
     ASSERT_EQ(test::runApplication(caseDir, "mpsFoam"), 0) << "see " << caseDir / "log.mpsFoam";
 }
@@ -113,11 +120,8 @@ fs::path experiment(const std::string& tutorial, const std::string& file)
 TEST(RegressionDamBreak, frontReachesTheDownstreamWallWhenTheMeasuredPressureRises)
 {
     // L0 = 0.02 m (1800 fluid particles), the tutorial's step; 0.75 s is T = 3.0
-    const fs::path caseDir = test::copyTutorial("damBreak", "damBreak-coarse");
-    test::setEntry(caseDir / "constant" / "particleProperties", "L0", "0.02");
-    test::setEntry(caseDir / "system" / "controlDict", "endTime", "0.75");
-    test::setEntry(caseDir / "system" / "controlDict", "writeInterval", "0.25");
-    runCase(caseDir);
+    fs::path caseDir;
+    runTutorial("damBreak", "damBreak-coarse", "0.02", "0.75", "0.25", caseDir);
     if (HasFatalFailure()) return;
 
     const auto front = test::readProbes(functionObjectFile(caseDir, "surgeFront", "surgeFront.dat"));
@@ -132,11 +136,8 @@ TEST(RegressionDamBreak, frontReachesTheDownstreamWallWhenTheMeasuredPressureRis
 TEST(RegressionDamBreakWithObstacle, frontWithinTenPercentOfTheExperimentsUpToTheObstacle)
 {
     // L0 = 0.008 m (about 650 fluid particles); the front meets the obstacle at t = 0.14 s
-    const fs::path caseDir = test::copyTutorial("damBreakWithObstacle", "obstacle-coarse");
-    test::setEntry(caseDir / "constant" / "particleProperties", "L0", "0.008");
-    test::setEntry(caseDir / "system" / "controlDict", "endTime", "0.2");
-    test::setEntry(caseDir / "system" / "controlDict", "writeInterval", "0.1");
-    runCase(caseDir);
+    fs::path caseDir;
+    runTutorial("damBreakWithObstacle", "obstacle-coarse", "0.008", "0.2", "0.1", caseDir);
     if (HasFatalFailure()) return;
 
     const auto sim = koshizukaFront(caseDir);
@@ -188,9 +189,8 @@ std::pair<scalar, scalar> peak(const std::vector<scalar>& T, const std::vector<s
 
 TEST(ValidationDamBreak, wallPressureHasTheMeasuredFirstImpactAndASecondPeak)
 {
-    const fs::path caseDir = test::copyTutorial("damBreak", "damBreak-validation");
-    test::setEntry(caseDir / "system" / "controlDict", "writeInterval", "0.5");
-    runCase(caseDir);
+    fs::path caseDir;
+    runTutorial("damBreak", "damBreak-validation", "", "", "0.5", caseDir);
     if (HasFatalFailure()) return;
 
     const auto probe = test::readProbes(functionObjectFile(caseDir, "probes", "p"));
@@ -217,10 +217,8 @@ TEST(ValidationDamBreak, wallPressureHasTheMeasuredFirstImpactAndASecondPeak)
 
 TEST(ValidationDamBreakWithObstacle, frontWithinFivePercentOfMartinMoyceUpToTheObstacle)
 {
-    const fs::path caseDir = test::copyTutorial("damBreakWithObstacle", "obstacle-validation");
-    test::setEntry(caseDir / "system" / "controlDict", "endTime", "0.2");
-    test::setEntry(caseDir / "system" / "controlDict", "writeInterval", "0.1");
-    runCase(caseDir);
+    fs::path caseDir;
+    runTutorial("damBreakWithObstacle", "obstacle-validation", "", "0.2", "0.1", caseDir);
     if (HasFatalFailure()) return;
 
     const auto sim = koshizukaFront(caseDir);
