@@ -1,12 +1,14 @@
 // mpsBenchmark: the Zhou et al. 1999 dam break (tutorials/damBreak, improved MPS) at several
 // spacings, a fixed number of steps from a developed state; prints particles, wall time,
-// particle-steps per second, time per phase, PPE iterations per step and peak memory.
+// particle-steps per second, time per phase, PPE iterations per step, the time of one
+// output (fields and VTK), threads and peak memory.
 //     build/bin/mpsBenchmark                       the table of benchmarks/results.md
 //     build/bin/mpsBenchmark --benchmark_filter=Solvers   the PPE solver comparison
 // Environment: MPS_BENCH_STEPS (measured steps, default 50), MPS_BENCH_WARMUP (default 200).
 
 #include "io/Case.hpp"
 #include "io/TimeDirectory.hpp"
+#include "io/VTKWriter.hpp"
 #include "particles/ParticleGenerator.hpp"
 #include "pressure/CholmodSolver.hpp"
 #include "solver/Solver.hpp"
@@ -21,6 +23,8 @@
 #include <regex>
 #include <sstream>
 #include <sys/resource.h>
+
+#include <omp.h>
 
 namespace fs = std::filesystem;
 using namespace mps;
@@ -114,6 +118,16 @@ void runDamBreak(benchmark::State& state, scalar L0, const std::string& solver,
     if (const auto* cholmod = dynamic_cast<const pressure::CholmodSolver*>(&mps.linearSolver()))
         state.counters["symbolicReuse"] =
             static_cast<double>(cholmod->symbolicReuses()) / static_cast<double>(cholmod->solves());
+    // output: one time directory (binary, as the tutorial writes) and one VTK file
+    {
+        const auto start = std::chrono::steady_clock::now();
+        io::writeTimeDirectory(dir, "benchmark", mps.particles(), {1, timeIndex, dt},
+                               io::WriteFormat::binary, 8);
+        io::VTKWriter(dir, 0).write(mps.particles(), 1, timeIndex);
+        state.counters["ms output (one write)"] =
+            1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+    state.counters["threads"] = omp_get_max_threads();
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
     state.counters["peakMB"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
