@@ -75,6 +75,19 @@ def readCsv(path):
     return {name: columns[:, k] for k, name in enumerate(names)}
 
 
+def finishPlot(fig, ax, xlim, ylim, xlabel, ylabel, title, filename):
+    """Limits, labels, title, legend and grid of a one-axes figure, then write it (PNG)."""
+    ax.set_xlim(*xlim)
+    ax.set_ylim(*ylim)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(filename, dpi=120)
+
+
 def plotSnapshots(case, shots, xlim, ylim, vmax, title, filename, layout):
     """Particles of the time directories nearest to shots, fluid coloured by pressure, walls
     grey; times the run did not reach are marked as such."""

@@ -66,15 +66,8 @@ for v in variants:
     # fluid particle centres stop about L0 short of the wall face
     arrived = np.nonzero(front[:, 1] >= tankLength - 1.5 * L0)[0]
     summary.append((v, "front at the wall, T", Tf[arrived[0]] if len(arrived) else float("nan")))
-ax.set_xlim(0, 3.5)
-ax.set_ylim(1, 2.9)
-ax.set_xlabel(r"$T = t\sqrt{2g/L}$")
-ax.set_ylabel(r"$X = x/L$")
-ax.set_title("Surge front, Zhou et al. 1999 case (L = 1.2 m)")
-ax.legend(fontsize=8)
-ax.grid(alpha=0.3)
-fig.tight_layout()
-fig.savefig("front.png", dpi=120)
+mpspost.finishPlot(fig, ax, (0, 3.5), (1, 2.9), r"$T = t\sqrt{2g/L}$", r"$X = x/L$",
+                   "Surge front, Zhou et al. 1999 case (L = 1.2 m)", "front.png")
 
 # pressure
 fig, ax = plt.subplots(figsize=(8, 4.5))
@@ -97,15 +90,9 @@ for v in variants:
     summary += [(v, "first impact peak P (2.3 <= T <= 3.5)", P1), (v, "first impact peak T", T1),
                 (v, "highest P for 4 <= T <= 5", Pq),
                 (v, "second peak P (5 <= T <= 7.5)", P2), (v, "second peak T", T2)]
-ax.set_xlim(0, 8)
-ax.set_ylim(-0.1, 1.6)
-ax.set_xlabel(r"$T = t\sqrt{g/H}$")
-ax.set_ylabel(r"$P = p/\rho g H$ at (3.22, 0.16) m")
-ax.set_title("Wall pressure, Zhou et al. 1999 case")
-ax.legend(fontsize=8)
-ax.grid(alpha=0.3)
-fig.tight_layout()
-fig.savefig("pressure.png", dpi=120)
+mpspost.finishPlot(fig, ax, (0, 8), (-0.1, 1.6), r"$T = t\sqrt{g/H}$",
+                   r"$P = p/\rho g H$ at (3.22, 0.16) m", "Wall pressure, Zhou et al. 1999 case",
+                   "pressure.png")
 
 # water heights
 fig, axes = plt.subplots(1, 2, figsize=(11, 4), sharey=True)

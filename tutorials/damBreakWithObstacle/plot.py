@@ -65,15 +65,8 @@ for v in variants:
     rms, largest = deviationFromMartinMoyce(Tf, X)
     summary.append((v, "front RMS deviation from Martin & Moyce up to the obstacle [L]", rms))
     summary.append((v, "largest deviation up to the obstacle [L]", largest))
-ax.set_xlim(0, 2.5)
-ax.set_ylim(1, 4)
-ax.set_xlabel(r"$T = t\sqrt{2g/L}$")
-ax.set_ylabel(r"$X = x/L$")
-ax.set_title("Surge front, dam break with obstacle (L = 0.146 m)")
-ax.legend(fontsize=8)
-ax.grid(alpha=0.3)
-fig.tight_layout()
-fig.savefig("front.png", dpi=120)
+mpspost.finishPlot(fig, ax, (0, 2.5), (1, 4), r"$T = t\sqrt{2g/L}$", r"$X = x/L$",
+                   "Surge front, dam break with obstacle (L = 0.146 m)", "front.png")
 
 fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
 names = ["P1 (obstacle, 0.016 m)", "P2 (obstacle, 0.032 m)", "P3 (wall, 0.048 m)",
