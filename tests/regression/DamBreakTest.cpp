@@ -115,6 +115,12 @@ fs::path experiment(const std::string& tutorial, const std::string& file)
     return fs::path(MPS_SOURCE_DIR) / "tutorials" / tutorial / "experiment" / file;
 }
 
+/// The obstacle case's front against one of the measured fronts in its experiment/ folder.
+FrontDeviation obstacleFrontDeviation(const fs::path& caseDir, const std::string& measured)
+{
+    return frontDeviation(koshizukaFront(caseDir), experiment("damBreakWithObstacle", measured));
+}
+
 } // namespace
 
 TEST(RegressionDamBreak, frontReachesTheDownstreamWallWhenTheMeasuredPressureRises)
@@ -140,11 +146,10 @@ TEST(RegressionDamBreakWithObstacle, frontWithinTenPercentOfTheExperimentsUpToTh
     runTutorial("damBreakWithObstacle", "obstacle-coarse", "0.008", "0.2", "0.1", caseDir);
     if (HasFatalFailure()) return;
 
-    const auto sim = koshizukaFront(caseDir);
     const auto koshizuka =
-        frontDeviation(sim, experiment("damBreakWithObstacle", "koshizuka_1995_exp_front_openmps.csv"));
-    const auto martinMoyce = frontDeviation(
-        sim, experiment("damBreakWithObstacle", "martin_moyce_1952_n2_2_a2.25in_front.csv"));
+        obstacleFrontDeviation(caseDir, "koshizuka_1995_exp_front_openmps.csv");
+    const auto martinMoyce =
+        obstacleFrontDeviation(caseDir, "martin_moyce_1952_n2_2_a2.25in_front.csv");
     std::cout << "front up to the obstacle: Koshizuka 1995 largest deviation "
               << koshizuka.largestRelative << " of X, RMS " << koshizuka.rms
               << " L; Martin & Moyce largest " << martinMoyce.largestRelative << ", RMS "
@@ -153,7 +158,8 @@ TEST(RegressionDamBreakWithObstacle, frontWithinTenPercentOfTheExperimentsUpToTh
     ASSERT_GE(martinMoyce.points, 3u);
     EXPECT_LT(martinMoyce.largestRelative, 0.10);
     EXPECT_LT(koshizuka.largestRelative, 0.10);
-    EXPECT_GE(sim.second.back(), obstacleFace / koshizukaL - 0.1) << "front never reached the obstacle";
+    EXPECT_GE(koshizukaFront(caseDir).second.back(), obstacleFace / koshizukaL - 0.1)
+        << "front never reached the obstacle";
     EXPECT_EQ(fluidParticles(caseDir, latestTime(caseDir)), fluidParticles(caseDir, "0"));
 }
 
@@ -221,11 +227,11 @@ TEST(ValidationDamBreakWithObstacle, frontWithinFivePercentOfMartinMoyceUpToTheO
     runTutorial("damBreakWithObstacle", "obstacle-validation", "", "0.2", "0.1", caseDir);
     if (HasFatalFailure()) return;
 
-    const auto sim = koshizukaFront(caseDir);
-    const auto martinMoyce = frontDeviation(
-        sim, experiment("damBreakWithObstacle", "martin_moyce_1952_n2_2_a2.25in_front.csv"));
+    const auto martinMoyce =
+        obstacleFrontDeviation(caseDir, "martin_moyce_1952_n2_2_a2.25in_front.csv");
     std::cout << "front up to the obstacle: Martin & Moyce RMS " << martinMoyce.rms
               << " L over " << martinMoyce.points << " points\n";
     ASSERT_GE(martinMoyce.points, 3u);
     EXPECT_LT(martinMoyce.rms, 0.05);
+    EXPECT_EQ(fluidParticles(caseDir, latestTime(caseDir)), fluidParticles(caseDir, "0"));
 }
