@@ -17,8 +17,10 @@ import mpspost  # noqa: E402
 g, L, H, rho = 9.81, 0.146, 0.292, 1000.0
 obstacleX = 0.292
 timeScale = np.sqrt(2 * g / L)  # T = t sqrt(2g/L)
-variants = [v for v in ("original", "improved") if os.path.isdir(v)]
-colours = {"original": "tab:red", "improved": "tab:blue"}
+variants = [v for v in ("original", "improved", "paperSpacing") if os.path.isdir(v)]
+colours = {"original": "tab:red", "improved": "tab:blue", "paperSpacing": "tab:green"}
+labels = {"original": "original MPS", "improved": "improved MPS",
+          "paperSpacing": "improved MPS, L0 = 0.01 m (the paper's)"}
 experiment = "experiment"
 
 
@@ -60,7 +62,7 @@ for (name, curve), style in zip(numerical.items(), ("-.", ":")):
 for v in variants:
     front = post(v, "surgeFront", "surgeFront.dat")
     Tf, X = front[:, 0] * timeScale, front[:, 1] / L
-    ax.plot(Tf, X, color=colours[v], label=f"{v} MPS")
+    ax.plot(Tf, X, color=colours[v], label=labels[v])
     # up to the obstacle, and only as far as the run got
     rms, largest = deviationFromMartinMoyce(Tf, X)
     summary.append((v, "front RMS deviation from Martin & Moyce up to the obstacle [L]", rms))
@@ -93,7 +95,7 @@ fig.savefig("pressure.png", dpi=120)
 for v in variants:
     mpspost.plotSnapshots(v, [0.1, 0.2, 0.3, 0.4, 0.5, 0.6], (-0.01, 0.595), (-0.01, 0.595),
                           rho * g * H,
-                          f"{v} MPS, particles coloured by pressure (times of the paper's Fig. 14)",
+                          f"{labels[v]}, particles coloured by pressure (times of the paper's Fig. 14)",
                           f"snapshots-{v}.png", (2, 3))
 
 print("| variant | quantity | value |")
