@@ -49,6 +49,30 @@ void gradient(const ParticleSet& particles, const NeighbourList& list,
     }
 }
 
+void divergence(const ParticleSet& particles, const NeighbourList& list,
+                const std::vector<scalar>& w, const vectorField& u, scalar n0, int dimension,
+                scalarField& div)
+{
+    const std::size_t size = particles.size();
+    div.resize(size);
+    const scalar coefficient = dimension / n0;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < size; ++i)
+    {
+        scalar sum = 0;
+        if (particles.hasPressure(i))
+            for (std::size_t k = list.begin(i); k < list.end(i); ++k)
+            {
+                const int j = list.index[k];
+                if (w[k] <= 0 || !particles.hasPressure(j)) continue;
+                const Vector rij = particles.position[j] - particles.position[i];
+                const scalar r2 = list.distance[k] * list.distance[k];
+                sum += (u[j] - u[i]).dot(rij) * w[k] / r2;
+            }
+        div[i] = coefficient * sum;
+    }
+}
+
 namespace {
 
 /// eq. (10) over fluid and wall neighbours, for the particles rowWanted selects.

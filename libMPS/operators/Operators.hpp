@@ -6,6 +6,8 @@
 //   <grad phi>_i = d/n0 sum_j (phi_j - phihat_i) (r_j - r_i)/|r_j - r_i|^2 w_ij     (eq. 9)
 //                  phihat_i = min(phi_i, phi_j) over those neighbours
 //   <lap phi>_i  = 2d/(lambda n0) sum_j (phi_j - phi_i) w_ij                        (eq. 10)
+//   <div u>_i    = d/n0 sum_j (u_j - u_i).(r_j - r_i)/|r_j - r_i|^2 w_ij
+//                  (the divergence counterpart of eq. 9, for the mixed PPE source)
 // Eq. 10 is printed with a minus sign and n in place of n0; the form above is Koshizuka &
 // Oka's (1996), which the paper cites (see docs/method.md).
 
@@ -22,6 +24,11 @@ void numberDensity(const ParticleSet& particles, const NeighbourList& list,
 void gradient(const ParticleSet& particles, const NeighbourList& list,
               const std::vector<scalar>& w, const scalarField& phi, scalar n0, int dimension,
               vectorField& grad);
+
+/// The divergence of a vector field, for every fluid and wall particle.
+void divergence(const ParticleSet& particles, const NeighbourList& list,
+                const std::vector<scalar>& w, const vectorField& u, scalar n0, int dimension,
+                scalarField& div);
 
 /// eq. (10) of a scalar field, for every fluid and wall particle.
 void laplacian(const ParticleSet& particles, const NeighbourList& list,

@@ -1,14 +1,17 @@
 #include "pressure/PressureEquation.hpp"
 
+#include "operators/Operators.hpp"
+
 #include <algorithm>
 #include <numeric>
 
 namespace mps::pressure {
 
 PressureEquation::PressureEquation(const kernel::Kernel& kernel, scalar rho, scalar relaxation,
-                                   bool clampNegative, LinearSolver& solver)
+                                   bool clampNegative, LinearSolver& solver,
+                                   SourceTerm source)
     : kernel_(kernel), rho_(rho), relaxation_(relaxation), clampNegative_(clampNegative),
-      solver_(solver)
+      solver_(solver), source_(source)
 {
 }
 
@@ -155,8 +158,9 @@ void PressureEquation::assembleMatrix(const ParticleSet& particles, const Neighb
                 std::swap(column[c - 1], column[c]);
                 std::swap(value[c - 1], value[c]);
             }
-        b_[static_cast<Eigen::Index>(r)] =
-            relaxation_ * rho_ / (dt * dt) * (particles.numberDensity[i] - n0) / n0;
+        scalar source = relaxation_ * rho_ / (dt * dt) * (particles.numberDensity[i] - n0) / n0;
+        if (source_ == SourceTerm::mixed) source -= rho_ / dt * divergence_[i];
+        b_[static_cast<Eigen::Index>(r)] = source;
     }
 }
 
@@ -171,6 +175,9 @@ void PressureEquation::assemble(const ParticleSet& particles, const NeighbourLis
                                 const kernel::PairWeights& weights, scalar dt)
 {
     numberUnknowns(particles, list, weights.laplacian);
+    if (source_ == SourceTerm::mixed)
+        operators::divergence(particles, list, weights.gradient, particles.velocity,
+                              kernel_.n0Gradient(), kernel_.dimension(), divergence_);
     assembleMatrix(particles, list, weights, dt);
 }
 

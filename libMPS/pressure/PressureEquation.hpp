@@ -4,6 +4,10 @@
 //   2d/(lambda n0) sum_j w_ij (p_i - p_j) = gamma rho/dt^2 (n*_i - n0)/n0
 // gamma is a relaxation coefficient of the source (1 in the paper; below 1 it damps the
 // step-to-step pressure oscillation, as in Koshizuka's MPS codes; docs/method.md).
+// The mixed source (optional, not in the paper; Tanaka & Masunaga 2010) puts the velocity
+// divergence first and keeps gamma times the number-density error as a correction:
+//   2d/(lambda n0) sum_j w_ij (p_i - p_j) = -rho/dt <div v*>_i + gamma rho/dt^2 (n*_i - n0)/n0
+// Its stiffness grows as 1/dt rather than 1/dt^2, so it stays stable at small steps.
 // j runs over fluid and wall neighbours; surface neighbours have p_j = 0 (Dirichlet), so they
 // add to the diagonal only. The matrix is symmetric and, once every connected block of
 // unknowns touches a Dirichlet particle, positive definite.
@@ -17,12 +21,20 @@
 
 namespace mps::pressure {
 
+/// The right-hand side of the PPE.
+enum class SourceTerm
+{
+    numberDensity, ///< eq. (4): gamma rho/dt^2 (n* - n0)/n0
+    mixed          ///< -rho/dt div v* + gamma rho/dt^2 (n* - n0)/n0
+};
+
 /// Assembles and solves the PPE; the Solver owns it, the linear solver is borrowed.
 class PressureEquation
 {
 public:
     PressureEquation(const kernel::Kernel& kernel, scalar rho, scalar relaxation,
-                     bool clampNegative, LinearSolver& solver);
+                     bool clampNegative, LinearSolver& solver,
+                     SourceTerm source = SourceTerm::numberDensity);
 
     /// Solve for p with the number density and surface flags in particles; writes
     /// particles.pressure (0 on the surface and on dummy particles).
@@ -53,6 +65,8 @@ private:
     scalar relaxation_;
     bool clampNegative_;
     LinearSolver& solver_;
+    SourceTerm source_;
+    scalarField divergence_; // of v*, for the mixed source
 
     std::vector<int> row_;
     std::vector<int> particleOfRow_;

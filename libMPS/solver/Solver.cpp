@@ -122,17 +122,20 @@ Solver::Solver(const io::Case& caseDir, ParticleSet particles)
                        solution.entry("reorderInterval").line);
     const io::Dictionary& pressureDict = solution.subDict("pressure");
     pressureDict.checkKeywords({"solver", "preconditioner", "tolerance", "maxIter", "clampNegative",
-                               "relaxation"});
+                               "relaxation", "source"});
     linearSolver_ = pressure::LinearSolver::New(pressureDict);
     const bool clamp = pressureDict.getOrDefault<bool>("clampNegative", true);
     const scalar relaxation = pressureDict.getOrDefault<scalar>("relaxation", 0.2);
     if (relaxation <= 0 || relaxation > 1)
         pressureDict.fatal("pressure relaxation must be in (0, 1]",
                            pressureDict.entry("relaxation").line);
-    std::cout << "    source relaxation " << relaxation << ", negative pressure "
+    const word source =
+        pressureDict.getWordOrDefault("source", {"numberDensity", "mixed"}, "numberDensity");
+    std::cout << "    source " << source << ", relaxation " << relaxation << ", negative pressure "
               << (clamp ? "clamped to 0" : "kept") << std::endl;
     pressureEquation_ = std::make_unique<pressure::PressureEquation>(
-        kernel_, properties_.rho, relaxation, clamp, *linearSolver_);
+        kernel_, properties_.rho, relaxation, clamp, *linearSolver_,
+        source == "mixed" ? pressure::SourceTerm::mixed : pressure::SourceTerm::numberDensity);
     freeSurface_ = freeSurface::FreeSurfaceDetector::New(solution.subDict("freeSurface"), kernel_);
     collision_ =
         collision::CollisionModel::New(solution.subDictOrEmpty("collision"), properties_.L0);

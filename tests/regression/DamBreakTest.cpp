@@ -166,6 +166,20 @@ TEST(RegressionDamBreak, withParticleShiftingTheFrontStillArrivesWhenMeasured)
     expectFrontAtTheWallWhenMeasured(caseDir, "with shifting");
 }
 
+TEST(RegressionDamBreak, withTheMixedSourceTheFrontStillArrivesWhenMeasured)
+{
+    // the same coarse run with the velocity divergence in the PPE source
+    fs::path caseDir;
+    runTutorial("damBreak", "damBreak-coarse-mixedSource", "0.02", "0.75", "0.25", caseDir,
+                [](const fs::path& dir) {
+                    test::setEntry(dir / "system" / "mpsSolution", "source", "mixed");
+                });
+    if (HasFatalFailure()) return;
+    EXPECT_NE(test::readText(caseDir / "log.mpsFoam").find("source mixed, relaxation 0.2"),
+              std::string::npos);
+    expectFrontAtTheWallWhenMeasured(caseDir, "with the mixed source");
+}
+
 TEST(RegressionDamBreakWithObstacle, frontWithinTenPercentOfTheExperimentsUpToTheObstacle)
 {
     // L0 = 0.008 m (about 650 fluid particles); the front meets the obstacle at t = 0.14 s

@@ -17,10 +17,12 @@ import mpspost  # noqa: E402
 g, H, L, tankLength, L0 = 9.81, 0.6, 1.2, 3.22, 0.01
 rho = 1000.0
 timeScale = np.sqrt(g / H)  # T = t sqrt(g/H) = t sqrt(2g/L)
-variants = [v for v in ("original", "improved", "shifting") if os.path.isdir(v)]
-colours = {"original": "tab:red", "improved": "tab:blue", "shifting": "tab:orange"}
+variants = [v for v in ("original", "improved", "shifting", "mixedSource") if os.path.isdir(v)]
+colours = {"original": "tab:red", "improved": "tab:blue", "shifting": "tab:orange",
+           "mixedSource": "tab:purple"}
 labels = {"original": "original MPS", "improved": "improved MPS",
-          "shifting": "improved MPS + particle shifting"}
+          "shifting": "improved MPS + particle shifting",
+          "mixedSource": "improved MPS, mixed PPE source"}
 experiment = "experiment"
 
 

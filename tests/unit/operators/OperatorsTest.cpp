@@ -101,3 +101,36 @@ TEST(Operators, vectorLaplacianOfAQuadraticVelocity)
             EXPECT_NEAR(lap[k].y(), 4.0, 1e-9);
         }
 }
+
+TEST(Operators, divergenceOfALinearVelocityIsItsTrace)
+{
+    LatticeSetup s(n, L0);
+    // v = (3x + 5y, 4x - 1y): div v = 3 - 1 = 2, whatever the off-diagonal terms
+    vectorField v(s.particles.size());
+    for (std::size_t i = 0; i < v.size(); ++i)
+    {
+        const Vector& r = s.particles.position[i];
+        v[i] = Vector(0.5 + 3 * r.x() + 5 * r.y(), -0.2 + 4 * r.x() - 1 * r.y(), 0);
+    }
+    scalarField div;
+    operators::divergence(s.particles, s.list, s.weights.gradient, v, s.kernel.n0Gradient(), 2, div);
+    for (int k = 0; k < n * n; ++k)
+        if (test::interior(k, n, n, 3))
+        {
+            EXPECT_NEAR(div[k], 2.0, 1e-9) << k;
+        }
+}
+
+TEST(Operators, divergenceOfARigidRotationIsZero)
+{
+    LatticeSetup s(n, L0, 0.1); // jittered: the antisymmetric pairs cancel exactly all the same
+    vectorField v(s.particles.size());
+    for (std::size_t i = 0; i < v.size(); ++i)
+    {
+        const Vector& r = s.particles.position[i];
+        v[i] = Vector(-(r.y() - 0.07), r.x() - 0.07, 0) * 10.0;
+    }
+    scalarField div;
+    operators::divergence(s.particles, s.list, s.weights.gradient, v, s.kernel.n0Gradient(), 2, div);
+    for (scalar d : div) EXPECT_NEAR(d, 0.0, 1e-9);
+}

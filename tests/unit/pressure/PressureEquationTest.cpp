@@ -159,3 +159,42 @@ TEST(CholmodSolver, reusesTheSymbolicAnalysisWhileThePatternStaysTheSame)
     EXPECT_EQ(cholmod.symbolicReuses(), 1);
     EXPECT_EQ(cholmod.solves(), 3);
 }
+
+TEST(PressureEquation, mixedSourceAddsTheVelocityDivergence)
+{
+    // an unsqueezed lattice flowing inwards, v = -c (r - centre): div v* = -2c, n* = n0 inside
+    System s(test::lattice(12, 12, L0));
+    const scalar c = 0.5, gamma = 0.05;
+    const Vector centre(0.055, 0.055, 0);
+    for (std::size_t i = 0; i < s.particles.size(); ++i)
+        s.particles.velocity[i] = -c * (s.particles.position[i] - centre);
+    pressure::CholmodSolver cholmod;
+    pressure::PressureEquation mixed(s.kernel, rho, gamma, false, cholmod,
+                                     pressure::SourceTerm::mixed);
+    pressure::PressureEquation density(s.kernel, rho, gamma, false, cholmod);
+    mixed.assemble(s.particles, s.list, s.weights, dt);
+    density.assemble(s.particles, s.list, s.weights, dt);
+    const auto& rows = mixed.particleOfRow();
+    ASSERT_EQ(rows, density.particleOfRow());
+    int interiorRows = 0;
+    for (std::size_t r = 0; r < rows.size(); ++r)
+    {
+        const int i = rows[r];
+        const scalar densityPart =
+            gamma * rho / (dt * dt) * (s.particles.numberDensity[i] - s.kernel.n0()) / s.kernel.n0();
+        EXPECT_NEAR(density.source()[r], densityPart, 1e-9 * std::abs(densityPart) + 1e-9);
+        if (test::interior(i, 12, 12, 3))
+        {
+            ++interiorRows;
+            EXPECT_NEAR(mixed.source()[r], rho / dt * 2 * c, 1e-6 * rho / dt * 2 * c) << i;
+        }
+    }
+    EXPECT_EQ(interiorRows, 36);
+    // the converging flow is resisted: positive pressure inside
+    mixed.solveAssembled(s.particles);
+    for (std::size_t i = 0; i < s.particles.size(); ++i)
+        if (test::interior(i, 12, 12, 2))
+        {
+            EXPECT_GT(s.particles.pressure[i], 0) << i;
+        }
+}
