@@ -17,12 +17,14 @@ import mpspost  # noqa: E402
 g, H, L, tankLength, L0 = 9.81, 0.6, 1.2, 3.22, 0.01
 rho = 1000.0
 timeScale = np.sqrt(g / H)  # T = t sqrt(g/H) = t sqrt(2g/L)
-variants = [v for v in ("original", "improved", "shifting", "mixedSource") if os.path.isdir(v)]
+variants = [v for v in ("original", "improved", "shifting", "mixedSource", "beyondPaper")
+            if os.path.isdir(v)]
 colours = {"original": "tab:red", "improved": "tab:blue", "shifting": "tab:orange",
-           "mixedSource": "tab:purple"}
+           "mixedSource": "tab:pink", "beyondPaper": "tab:brown"}
 labels = {"original": "original MPS", "improved": "improved MPS",
           "shifting": "improved MPS + particle shifting",
-          "mixedSource": "improved MPS, mixed PPE source"}
+          "mixedSource": "improved MPS, mixed PPE source",
+          "beyondPaper": "improved MPS + shifting + mixed source, no wall repulsion"}
 experiment = "experiment"
 
 
@@ -132,7 +134,7 @@ for k, (sensor, z) in enumerate(sensors):
             continue
         Tp, P = probe[:, 0] * timeScale, probe[:, 1 + k] / (rho * g * H)
         Ps = smoothed(Tp, P)
-        ax.plot(Tp, Ps, color=colours[v], lw=1.0, label=f"{labels[v]} (moving average over T = 0.1)")
+        ax.plot(Tp, Ps, color=colours[v], lw=1.0, label=labels[v])
         after = (Tp >= 3.0) & (Tp <= 4.5)
         if Tp[-1] < 4.5:
             continue  # stopped early
@@ -147,8 +149,9 @@ for ax in axes[1]:
     ax.set_xlabel(r"$T = t\sqrt{g/H}$")
 for ax in axes[:, 0]:
     ax.set_ylabel(r"$P = p/\rho g H$ on the wall")
-axes[0, 0].legend(fontsize=7)
-fig.suptitle("Wall pressure at four heights, Zhou et al. 1999 case", fontsize=10)
+axes[1, 1].legend(fontsize=7, loc="upper left")  # the empty upper half of that panel
+fig.suptitle("Wall pressure at four heights, Zhou et al. 1999 case (simulations: moving average "
+             "over T = 0.1)", fontsize=10)
 fig.tight_layout()
 fig.savefig("pressureHeights.png", dpi=120)
 
