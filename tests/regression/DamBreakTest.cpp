@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <functional>
 
 #include <algorithm>
@@ -259,6 +260,77 @@ TEST(ValidationDamBreak, wallPressureHasTheMeasuredFirstImpactAndASecondPeak)
     EXPECT_GE(first.first, 0.5);
     EXPECT_LE(first.first, 0.9);
     EXPECT_GT(second.first, 1.2 * plateau.first) << "no second peak above the plateau";
+    EXPECT_EQ(fluidParticles(caseDir, latestTime(caseDir)), fluidParticles(caseDir, "0"));
+}
+
+namespace {
+
+/// Mean over 3 <= T <= 4.5 of P averaged over T = 0.1.
+scalar impactMean(const std::vector<scalar>& T, const std::vector<scalar>& P)
+{
+    const auto Ps = smoothed(T, P, 0.1);
+    scalar sum = 0;
+    int count = 0;
+    for (std::size_t k = 0; k < T.size(); ++k)
+        if (T[k] >= 3.0 && T[k] <= 4.5)
+        {
+            sum += Ps[k];
+            ++count;
+        }
+    return count > 0 ? sum / count : -1;
+}
+
+} // namespace
+
+TEST(ValidationDamBreak, beyondThePaperTheWallPressureLowOnTheWallIsLobovskys)
+{
+    // the tutorial's beyondPaper variant: particle shifting, the mixed PPE source, no wall
+    // repulsion (tutorials/damBreak/README.md)
+    fs::path caseDir;
+    runTutorial("damBreak", "damBreak-validation-beyondPaper", "", "", "0.5", caseDir,
+                [](const fs::path& dir) {
+                    const fs::path solution = dir / "system" / "mpsSolution";
+                    test::setEntry(solution, "source", "mixed");
+                    std::string text = test::readText(solution);
+                    for (const std::string block : {"shifting", "wallRepulsion"})
+                    {
+                        const std::size_t at = text.find("enabled", text.find("\n" + block));
+                        const std::size_t end = text.find(';', at);
+                        text.replace(at, end - at, block == "shifting" ? "enabled yes" : "enabled no");
+                    }
+                    std::ofstream(solution) << text;
+                });
+    if (HasFatalFailure()) return;
+    const std::string log = test::readText(caseDir / "log.mpsFoam");
+    ASSERT_NE(log.find("Selecting wall repulsion none"), std::string::npos);
+    ASSERT_NE(log.find("Selecting particle shifting"), std::string::npos);
+    ASSERT_NE(log.find("source mixed"), std::string::npos);
+
+    // the probes at 0.006, 0.03 and 0.06 m (columns 1-3) against Lobovsky et al. 2014's sensors
+    // at the same z/H (columns 1, 2 and 4 of the file), 3 <= T <= 4.5
+    const auto probe = test::readProbes(functionObjectFile(caseDir, "probes", "p"));
+    const auto lobovsky = test::readCsv(experiment("damBreak", "lobovsky_2014_H300_pressure_event5.csv"));
+    std::vector<scalar> T, TL;
+    for (std::size_t k = 0; k < probe.time.size(); ++k) T.push_back(zhouT(probe.time[k]));
+    for (const auto& row : lobovsky) TL.push_back(row[0]);
+    const std::pair<int, int> columns[] = {{1, 1}, {2, 2}, {3, 4}};
+    for (const auto& [simulated, measured] : columns)
+    {
+        std::vector<scalar> P, PL;
+        for (std::size_t k = 0; k < probe.time.size(); ++k)
+            P.push_back(probe.values[k][simulated] / (rho * g * zhouH));
+        for (const auto& row : lobovsky) PL.push_back(row[measured]);
+        const scalar mean = impactMean(T, P), expected = impactMean(TL, PL);
+        std::cout << "probe " << simulated << ": mean P for 3 <= T <= 4.5 " << mean
+                  << " (Lobovsky 2014: " << expected << ")\n";
+        EXPECT_NEAR(mean, expected, 0.15 * expected) << "probe " << simulated;
+    }
+    // and the plateau at P, about 0.55 in the experiment (0.53 measured here)
+    std::vector<scalar> P;
+    for (std::size_t k = 0; k < probe.time.size(); ++k)
+        P.push_back(probe.values[k][0] / (rho * g * zhouH));
+    const auto plateau = peak(T, smoothed(T, P, 0.1), 4.0, 5.0);
+    EXPECT_NEAR(plateau.first, 0.55, 0.2 * 0.55);
     EXPECT_EQ(fluidParticles(caseDir, latestTime(caseDir)), fluidParticles(caseDir, "0"));
 }
 
