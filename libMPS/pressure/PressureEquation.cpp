@@ -158,9 +158,8 @@ void PressureEquation::assembleMatrix(const ParticleSet& particles, const Neighb
                 std::swap(column[c - 1], column[c]);
                 std::swap(value[c - 1], value[c]);
             }
-        scalar source = relaxation_ * rho_ / (dt * dt) * (particles.numberDensity[i] - n0) / n0;
-        if (source_ == SourceTerm::mixed) source -= rho_ / dt * divergence_[i];
-        b_[static_cast<Eigen::Index>(r)] = source;
+        b_[static_cast<Eigen::Index>(r)] =
+            relaxation_ * rho_ / (dt * dt) * (particles.numberDensity[i] - n0) / n0;
     }
 }
 
@@ -175,10 +174,21 @@ void PressureEquation::assemble(const ParticleSet& particles, const NeighbourLis
                                 const kernel::PairWeights& weights, scalar dt)
 {
     numberUnknowns(particles, list, weights.laplacian);
-    if (source_ == SourceTerm::mixed)
-        operators::divergence(particles, list, weights.gradient, particles.velocity,
-                              kernel_.n0Gradient(), kernel_.dimension(), divergence_);
     assembleMatrix(particles, list, weights, dt);
+    if (source_ == SourceTerm::mixed) addVelocityDivergence(particles, list, weights, dt);
+}
+
+// the mixed source: b_i -= rho/dt <div v*>_i, v* the predicted velocity (walls at rest)
+void PressureEquation::addVelocityDivergence(const ParticleSet& particles,
+                                             const NeighbourList& list,
+                                             const kernel::PairWeights& weights, scalar dt)
+{
+    operators::divergence(particles, list, weights.gradient, particles.velocity,
+                          kernel_.n0Gradient(), kernel_.dimension(), divergence_);
+    const std::size_t rows = particleOfRow_.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t r = 0; r < rows; ++r)
+        b_[static_cast<Eigen::Index>(r)] -= rho_ / dt * divergence_[particleOfRow_[r]];
 }
 
 SolverPerformance PressureEquation::solveAssembled(ParticleSet& particles)

@@ -59,6 +59,8 @@ private:
                         const std::vector<scalar>& w);
     void assembleMatrix(const ParticleSet& particles, const NeighbourList& list,
                         const kernel::PairWeights& weights, scalar dt);
+    void addVelocityDivergence(const ParticleSet& particles, const NeighbourList& list,
+                               const kernel::PairWeights& weights, scalar dt);
 
     const kernel::Kernel& kernel_;
     scalar rho_;

@@ -151,34 +151,34 @@ TEST(RegressionDamBreak, frontReachesTheDownstreamWallWhenTheMeasuredPressureRis
     expectFrontAtTheWallWhenMeasured(caseDir, "improved MPS");
 }
 
+/// The coarse Zhou run with one entry of system/mpsSolution set (option value;), whose log line
+/// must appear in the log; the front must still arrive when measured.
+void expectVariantFrontAtTheWallWhenMeasured(const std::string& name, const std::string& option,
+                                            const std::string& value, const std::string& logLine)
+{
+    fs::path caseDir;
+    runTutorial("damBreak", "damBreak-coarse-" + name, "0.02", "0.75", "0.25", caseDir,
+                [&](const fs::path& dir) {
+                    test::setEntry(dir / "system" / "mpsSolution", option, value);
+                });
+    if (::testing::Test::HasFatalFailure()) return;
+    EXPECT_NE(test::readText(caseDir / "log.mpsFoam").find(logLine), std::string::npos) << logLine;
+    expectFrontAtTheWallWhenMeasured(caseDir, name);
+}
+
 TEST(RegressionDamBreak, withParticleShiftingTheFrontStillArrivesWhenMeasured)
 {
-    // the same coarse run with the tutorial's shifting block switched on
-    fs::path caseDir;
-    runTutorial("damBreak", "damBreak-coarse-shifting", "0.02", "0.75", "0.25", caseDir,
-                [](const fs::path& dir) {
-                    // the first "enabled" of system/mpsSolution is the shifting block's
-                    test::setEntry(dir / "system" / "mpsSolution", "enabled", "yes");
-                });
-    if (HasFatalFailure()) return;
-    EXPECT_NE(test::readText(caseDir / "log.mpsFoam")
-                  .find("Selecting particle shifting: coefficient 0.1, maxShift 0.1 L0"),
-              std::string::npos);
-    expectFrontAtTheWallWhenMeasured(caseDir, "with shifting");
+    // the first "enabled" of system/mpsSolution is the shifting block's
+    expectVariantFrontAtTheWallWhenMeasured(
+        "shifting", "enabled", "yes",
+        "Selecting particle shifting: coefficient 0.1, maxShift 0.1 L0");
 }
 
 TEST(RegressionDamBreak, withTheMixedSourceTheFrontStillArrivesWhenMeasured)
 {
-    // the same coarse run with the velocity divergence in the PPE source
-    fs::path caseDir;
-    runTutorial("damBreak", "damBreak-coarse-mixedSource", "0.02", "0.75", "0.25", caseDir,
-                [](const fs::path& dir) {
-                    test::setEntry(dir / "system" / "mpsSolution", "source", "mixed");
-                });
-    if (HasFatalFailure()) return;
-    EXPECT_NE(test::readText(caseDir / "log.mpsFoam").find("source mixed, relaxation 0.2"),
-              std::string::npos);
-    expectFrontAtTheWallWhenMeasured(caseDir, "with the mixed source");
+    // the velocity divergence in the PPE source
+    expectVariantFrontAtTheWallWhenMeasured("mixedSource", "source", "mixed",
+                                            "source mixed, relaxation 0.2");
 }
 
 TEST(RegressionDamBreakWithObstacle, frontWithinTenPercentOfTheExperimentsUpToTheObstacle)
@@ -288,7 +288,8 @@ TEST(ValidationDamBreak, beyondThePaperTheWallPressureLowOnTheWallIsLobovskys)
     // repulsion (tutorials/damBreak/README.md)
     fs::path caseDir;
     runTutorial("damBreak", "damBreak-validation-beyondPaper", "", "", "0.5", caseDir,
-                [](const fs::path& dir) {
+                [](const fs::path& dir)
+                {
                     const fs::path solution = dir / "system" / "mpsSolution";
                     test::setEntry(solution, "source", "mixed");
                     std::string text = test::readText(solution);
@@ -296,7 +297,8 @@ TEST(ValidationDamBreak, beyondThePaperTheWallPressureLowOnTheWallIsLobovskys)
                     {
                         const std::size_t at = text.find("enabled", text.find("\n" + block));
                         const std::size_t end = text.find(';', at);
-                        text.replace(at, end - at, block == "shifting" ? "enabled yes" : "enabled no");
+                        text.replace(at, end - at,
+                                     block == "shifting" ? "enabled yes" : "enabled no");
                     }
                     std::ofstream(solution) << text;
                 });
@@ -309,10 +311,13 @@ TEST(ValidationDamBreak, beyondThePaperTheWallPressureLowOnTheWallIsLobovskys)
     // the probes at 0.006, 0.03 and 0.06 m (columns 1-3) against Lobovsky et al. 2014's sensors
     // at the same z/H (columns 1, 2 and 4 of the file), 3 <= T <= 4.5
     const auto probe = test::readProbes(functionObjectFile(caseDir, "probes", "p"));
-    const auto lobovsky = test::readCsv(experiment("damBreak", "lobovsky_2014_H300_pressure_event5.csv"));
+    const auto lobovsky =
+        test::readCsv(experiment("damBreak", "lobovsky_2014_H300_pressure_event5.csv"));
     std::vector<scalar> T, TL;
-    for (std::size_t k = 0; k < probe.time.size(); ++k) T.push_back(zhouT(probe.time[k]));
-    for (const auto& row : lobovsky) TL.push_back(row[0]);
+    for (std::size_t k = 0; k < probe.time.size(); ++k)
+        T.push_back(zhouT(probe.time[k]));
+    for (const auto& row : lobovsky)
+        TL.push_back(row[0]);
     const std::pair<int, int> columns[] = {{1, 1}, {2, 2}, {3, 4}};
     for (const auto& [simulated, measured] : columns)
     {

@@ -113,7 +113,8 @@ TEST(Operators, divergenceOfALinearVelocityIsItsTrace)
         v[i] = Vector(0.5 + 3 * r.x() + 5 * r.y(), -0.2 + 4 * r.x() - 1 * r.y(), 0);
     }
     scalarField div;
-    operators::divergence(s.particles, s.list, s.weights.gradient, v, s.kernel.n0Gradient(), 2, div);
+    operators::divergence(s.particles, s.list, s.weights.gradient, v, s.kernel.n0Gradient(), 2,
+                          div);
     for (int k = 0; k < n * n; ++k)
         if (test::interior(k, n, n, 3))
         {
@@ -131,6 +132,8 @@ TEST(Operators, divergenceOfARigidRotationIsZero)
         v[i] = Vector(-(r.y() - 0.07), r.x() - 0.07, 0) * 10.0;
     }
     scalarField div;
-    operators::divergence(s.particles, s.list, s.weights.gradient, v, s.kernel.n0Gradient(), 2, div);
-    for (scalar d : div) EXPECT_NEAR(d, 0.0, 1e-9);
+    operators::divergence(s.particles, s.list, s.weights.gradient, v, s.kernel.n0Gradient(), 2,
+                          div);
+    for (scalar d : div)
+        EXPECT_NEAR(d, 0.0, 1e-9);
 }

@@ -180,8 +180,8 @@ TEST(PressureEquation, mixedSourceAddsTheVelocityDivergence)
     for (std::size_t r = 0; r < rows.size(); ++r)
     {
         const int i = rows[r];
-        const scalar densityPart =
-            gamma * rho / (dt * dt) * (s.particles.numberDensity[i] - s.kernel.n0()) / s.kernel.n0();
+        const scalar densityPart = gamma * rho / (dt * dt) *
+                                   (s.particles.numberDensity[i] - s.kernel.n0()) / s.kernel.n0();
         EXPECT_NEAR(density.source()[r], densityPart, 1e-9 * std::abs(densityPart) + 1e-9);
         if (test::interior(i, 12, 12, 3))
         {
