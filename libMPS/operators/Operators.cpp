@@ -18,25 +18,6 @@ void numberDensity(const ParticleSet& particles, const NeighbourList& list,
     }
 }
 
-namespace {
-
-/// Calls f(j, e_ij) for every fluid or wall neighbour j of i with w_ij > 0, where
-/// e_ij = w_ij (r_j - r_i)/|r_j - r_i|^2 is the pair vector of eq. (9) and of the divergence.
-template <class Visit>
-void forEachGradientPair(const ParticleSet& particles, const NeighbourList& list,
-                         const std::vector<scalar>& w, std::size_t i, Visit&& f)
-{
-    for (std::size_t k = list.begin(i); k < list.end(i); ++k)
-    {
-        const int j = list.index[k];
-        if (w[k] <= 0 || !particles.hasPressure(j)) continue;
-        const scalar r2 = list.distance[k] * list.distance[k];
-        f(j, Vector(w[k] / r2 * (particles.position[j] - particles.position[i])));
-    }
-}
-
-} // namespace
-
 void gradient(const ParticleSet& particles, const NeighbourList& list,
               const std::vector<scalar>& w, const scalarField& phi, scalar n0, int dimension,
               vectorField& grad)
@@ -50,11 +31,20 @@ void gradient(const ParticleSet& particles, const NeighbourList& list,
         grad[i].setZero();
         if (!particles.isFluid(i)) continue;
         scalar phiHat = phi[i];
-        forEachGradientPair(particles, list, w, i,
-                            [&](int j, const Vector&) { phiHat = std::min(phiHat, phi[j]); });
+        for (std::size_t k = list.begin(i); k < list.end(i); ++k)
+        {
+            const int j = list.index[k];
+            if (w[k] > 0 && particles.hasPressure(j)) phiHat = std::min(phiHat, phi[j]);
+        }
         Vector sum = Vector::Zero();
-        forEachGradientPair(particles, list, w, i,
-                            [&](int j, const Vector& e) { sum += (phi[j] - phiHat) * e; });
+        for (std::size_t k = list.begin(i); k < list.end(i); ++k)
+        {
+            const int j = list.index[k];
+            if (w[k] <= 0 || !particles.hasPressure(j)) continue;
+            const Vector rij = particles.position[j] - particles.position[i];
+            const scalar r2 = list.distance[k] * list.distance[k];
+            sum += (phi[j] - phiHat) * w[k] / r2 * rij;
+        }
         grad[i] = coefficient * sum;
     }
 }
@@ -71,8 +61,14 @@ void divergence(const ParticleSet& particles, const NeighbourList& list,
     {
         scalar sum = 0;
         if (particles.hasPressure(i))
-            forEachGradientPair(particles, list, w, i,
-                                [&](int j, const Vector& e) { sum += (u[j] - u[i]).dot(e); });
+            for (std::size_t k = list.begin(i); k < list.end(i); ++k)
+            {
+                const int j = list.index[k];
+                if (w[k] <= 0 || !particles.hasPressure(j)) continue;
+                const Vector rij = particles.position[j] - particles.position[i];
+                const scalar r2 = list.distance[k] * list.distance[k];
+                sum += (u[j] - u[i]).dot(rij) * w[k] / r2;
+            }
         div[i] = coefficient * sum;
     }
 }
