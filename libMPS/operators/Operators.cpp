@@ -43,6 +43,8 @@ void gradient(const ParticleSet& particles, const NeighbourList& list,
             if (w[k] <= 0 || !particles.hasPressure(j)) continue;
             const Vector rij = particles.position[j] - particles.position[i];
             const scalar r2 = list.distance[k] * list.distance[k];
+            // the rounding of this product is that of the runs the tutorials report: a dam
+            // break is chaotic, and another order changes their numbers (damBreak README)
             sum += (phi[j] - phiHat) * w[k] / r2 * rij;
         }
         grad[i] = coefficient * sum;
