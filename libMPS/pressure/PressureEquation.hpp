@@ -7,7 +7,8 @@
 // The mixed source (optional, not in the paper; Tanaka & Masunaga 2010) puts the velocity
 // divergence first and keeps gamma times the number-density error as a correction:
 //   2d/(lambda n0) sum_j w_ij (p_i - p_j) = -rho/dt <div v*>_i + gamma rho/dt^2 (n*_i - n0)/n0
-// Its stiffness grows as 1/dt rather than 1/dt^2, so it stays stable at small steps.
+// Its divergence term grows as 1/dt; the number-density term keeps its 1/dt^2 stiffness,
+// so a smaller step wants a smaller gamma (docs/method.md).
 // j runs over fluid and wall neighbours; surface neighbours have p_j = 0 (Dirichlet), so they
 // add to the diagonal only. The matrix is symmetric and, once every connected block of
 // unknowns touches a Dirichlet particle, positive definite.
