@@ -1,6 +1,6 @@
 #pragma once
 // The rate of change of the number density (eq. 8) along the particles' motion, written with
-// the derivative of the weight function [Khayyer & Gotoh 2009, Coastal Eng. 56:419, §3]:
+// the derivative of the weight function [Khayyer & Gotoh 2009, Coastal Eng. 56:419]:
 //   Dn_i/Dt = sum_j Dw_ij/Dt = sum_j dw/dr(|r_ij|) (r_ij . u_ij)/|r_ij|
 //   r_ij = r_j - r_i, u_ij = u_j - u_i, d|r_ij|/dt = (r_ij . u_ij)/|r_ij|
 // over every neighbour within the number-density radius, dummy particles included: the
