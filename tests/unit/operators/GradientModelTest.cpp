@@ -35,6 +35,22 @@ test::ErrorStats slopeError(operators::GradientModel& model, const test::Operato
                             [&](int k) { return (grad[k] - slope).norm() / slope.norm(); });
 }
 
+/// Eq. (9)'s and the corrected model's gradients of phi.
+struct BothGradients
+{
+    vectorField eq9, corrected;
+};
+
+BothGradients bothGradients(const test::OperatorCase& c, operators::GradientKhayyerGotoh2011& model,
+                            const scalarField& phi)
+{
+    operators::GradientKoshizukaOka1996 eq9(c.kernel);
+    BothGradients g;
+    eq9.gradient(c.particles, c.list, c.weights.gradient, phi, g.eq9);
+    model.gradient(c.particles, c.list, c.weights.gradient, phi, g.corrected);
+    return g;
+}
+
 /// The corrected gradient is exact where eq. (9) is not; prints both errors.
 void expectCorrectedExact(const test::OperatorCase& c, const char* where)
 {
@@ -42,9 +58,17 @@ void expectCorrectedExact(const test::OperatorCase& c, const char* where)
     operators::GradientKhayyerGotoh2011 corrected(c.kernel, false, 0.2);
     const test::ErrorStats e9 = slopeError(eq9, c);
     const test::ErrorStats eC = slopeError(corrected, c);
+    // eq. (9)'s sum with phi_i in place of phihat_i: the part of its error that is not the shift
+    const scalarField phi = linearField(c.particles);
+    const test::ErrorStats eNoShift = test::errorStats(c.tested, [&](int k) {
+        const Vector g = 2 / c.kernel.n0Gradient() *
+                         operators::gradientSum(c.particles, c.list, c.weights.gradient, phi, k, phi[k]);
+        return (g - slope).norm() / slope.norm();
+    });
     std::cout << "[ numbers  ] gradient of a linear field, " << where
               << ": relative error max / RMS  eq. 9 " << e9.max << " / " << e9.rms
-              << ", corrected " << eC.max << " / " << eC.rms << std::endl;
+              << " (with phi_i for phihat_i " << eNoShift.max << " / " << eNoShift.rms
+              << "), corrected " << eC.max << " / " << eC.rms << std::endl;
     EXPECT_LT(eC.max, 1e-10);
     EXPECT_GT(e9.max, 0.01); // eq. (9) is not exact there
     for (int k : c.tested)
@@ -56,18 +80,15 @@ void expectCorrectedExact(const test::OperatorCase& c, const char* where)
 TEST(GradientKhayyerGotoh2011, isEq9OnARegularLattice)
 {
     const test::OperatorCase c = test::jitteredBlock(0);
-    operators::GradientKoshizukaOka1996 eq9(c.kernel);
     operators::GradientKhayyerGotoh2011 corrected(c.kernel, false, 0.2);
     scalarField phi(c.particles.size());
     for (std::size_t i = 0; i < phi.size(); ++i)
         phi[i] = std::sin(40 * c.particles.position[i].x()) * c.particles.position[i].y();
-    vectorField g9, gC;
-    eq9.gradient(c.particles, c.list, c.weights.gradient, phi, g9);
-    corrected.gradient(c.particles, c.list, c.weights.gradient, phi, gC);
+    const BothGradients g = bothGradients(c, corrected, phi);
     for (int k : c.tested)
     {
         EXPECT_NEAR(corrected.lastMinEigenvalue()[k], 1.0, 1e-12); // C_i = d I
-        EXPECT_NEAR((gC[k] - g9[k]).norm(), 0.0, 1e-9 * g9[k].norm() + 1e-12) << k;
+        EXPECT_NEAR((g.corrected[k] - g.eq9[k]).norm(), 0.0, 1e-9 * g.eq9[k].norm() + 1e-12) << k;
     }
 }
 
@@ -121,31 +142,23 @@ TEST(GradientKhayyerGotoh2011, fallsBackToEq9InASingleRow)
 {
     // a row of particles: A_i is singular (no neighbour off the line), eq. (9) is taken as is
     const test::OperatorCase c(test::lattice(10, 1, test::caseL0, 0.0));
-    operators::GradientKoshizukaOka1996 eq9(c.kernel);
     operators::GradientKhayyerGotoh2011 corrected(c.kernel, false, 0.2);
-    const scalarField phi = linearField(c.particles);
-    vectorField g9, gC;
-    eq9.gradient(c.particles, c.list, c.weights.gradient, phi, g9);
-    corrected.gradient(c.particles, c.list, c.weights.gradient, phi, gC);
+    const BothGradients g = bothGradients(c, corrected, linearField(c.particles));
     EXPECT_EQ(corrected.lastFallbacks(), 10);
     for (std::size_t k = 0; k < c.particles.size(); ++k)
     {
         EXPECT_NEAR(corrected.lastMinEigenvalue()[k], 0.0, 1e-12);
-        EXPECT_EQ(gC[k], g9[k]);
+        EXPECT_EQ(g.corrected[k], g.eq9[k]);
     }
 }
 
 TEST(GradientKhayyerGotoh2011, neighbourhoodMinimumReferenceIsEq9OnARegularLattice)
 {
     const test::OperatorCase c = test::jitteredBlock(0);
-    operators::GradientKoshizukaOka1996 eq9(c.kernel);
     operators::GradientKhayyerGotoh2011 corrected(c.kernel, true, 0.2);
-    const scalarField phi = linearField(c.particles);
-    vectorField g9, gC;
-    eq9.gradient(c.particles, c.list, c.weights.gradient, phi, g9);
-    corrected.gradient(c.particles, c.list, c.weights.gradient, phi, gC);
+    const BothGradients g = bothGradients(c, corrected, linearField(c.particles));
     for (int k : c.tested)
-        EXPECT_NEAR((gC[k] - g9[k]).norm(), 0.0, 1e-9) << k;
+        EXPECT_NEAR((g.corrected[k] - g.eq9[k]).norm(), 0.0, 1e-9) << k;
 }
 
 TEST(GradientKhayyerGotoh2011, coefficientsAreReadAndChecked)
