@@ -1,12 +1,17 @@
 // Laplacian models against |r|^2 (Laplacian 2d) and a quadratic field on a regular and a
 // jittered lattice, next to a wall and at a free surface: eq. (10) (KoshizukaOka1996) and the
-// higher-order Laplacian (KhayyerGotoh2010), their errors printed; the PPE's pair coefficients.
+// higher-order Laplacian (KhayyerGotoh2010), their errors printed; the PPE matrix assembled from
+// the chosen model's pair coefficients.
 
 #include "OperatorCases.hpp"
+#include "freeSurface/NumberDensitySurface.hpp"
 #include "kernel/LinearWeight.hpp"
 #include "operators/LaplacianKhayyerGotoh2010.hpp"
 #include "operators/LaplacianKoshizukaOka1996.hpp"
 #include "operators/Operators.hpp"
+#include "pressure/NumberDensitySource.hpp"
+#include "pressure/PCGSolver.hpp"
+#include "pressure/PressureEquation.hpp"
 
 #include <gtest/gtest.h>
 
@@ -214,4 +219,41 @@ TEST(LaplacianModels, atAFreeSurface)
         compare(test::blockFreeSurface(0.1), "jittered block, free surface and the row below");
     EXPECT_GT(r.eq10.centred.max, 0.3);
     EXPECT_GT(r.hl.centred.max, 0.3);
+}
+
+TEST(LaplacianKhayyerGotoh2010, isThePPEMatrix)
+{
+    // a 12 x 12 block squeezed by 2 %: A_rr = sum_j c K_ij, A_rs = -c K_ij for unknown j
+    test::OperatorCase c(test::lattice(12, 12, 0.98 * test::caseL0, 0.02, 3));
+    operators::numberDensity(c.particles, c.list, c.weights.numberDensity,
+                             c.particles.numberDensity);
+    freeSurface::NumberDensitySurface(0.97, c.kernel.n0())
+        .detect(c.particles, c.list, c.particles.numberDensity, c.particles.freeSurface);
+    operators::LaplacianKhayyerGotoh2010 hl(c.kernel);
+    pressure::DICPCGSolver solver(1e-12, 1000);
+    pressure::NumberDensitySource source(1.0, 1000.0, c.kernel.n0());
+    pressure::PressureEquation ppe(c.kernel, false, solver, source, &hl);
+    ppe.assemble(c.particles, c.list, c.weights, 1e-3);
+    const pressure::SparseMatrix& A = ppe.matrix();
+    const std::vector<int>& rows = ppe.particleOfRow();
+    ASSERT_GT(rows.size(), 20u);
+    std::vector<int> rowOf(c.particles.size(), -1);
+    for (std::size_t r = 0; r < rows.size(); ++r) rowOf[rows[r]] = static_cast<int>(r);
+    const std::vector<scalar> K = hl.pairWeights(c.list, c.weights);
+    for (std::size_t r = 0; r < rows.size(); ++r)
+    {
+        const int i = rows[r];
+        scalar diagonal = 0;
+        for (std::size_t k = c.list.begin(i); k < c.list.end(i); ++k)
+        {
+            const scalar a = hl.coefficient() * K[k];
+            diagonal += a;
+            const int s = rowOf[c.list.index[k]];
+            if (s >= 0)
+            {
+                EXPECT_DOUBLE_EQ(A.coeff(r, s), -a);
+            }
+        }
+        EXPECT_NEAR(A.coeff(r, r), diagonal, 1e-12 * diagonal);
+    }
 }
