@@ -47,6 +47,7 @@ add_library(MPS SHARED
     boundaries/WallPressureAdami2012.cpp
     shifting/ParticleShifting.cpp
     shifting/ShiftingLind2012.cpp
+    pressure/BoomerAMGSolver.cpp
     pressure/CholmodSolver.cpp
     pressure/LinearSolver.cpp
     pressure/PCGSolver.cpp
@@ -56,6 +57,7 @@ add_library(MPS SHARED
     pressure/NumberDensitySource.cpp
     pressure/PressureEquation.cpp
     pressure/PressureSource.cpp
+    parallel/MPIEnvironment.cpp
     solver/Domain.cpp
     solver/PhaseTimer.cpp
     solver/PhysicalProperties.cpp
@@ -74,8 +76,10 @@ add_library(MPS SHARED
 )
 target_include_directories(MPS PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(MPS PRIVATE ${CHOLMOD_INCLUDE_DIR})
+target_include_directories(MPS SYSTEM PRIVATE ${HYPRE_INCLUDE_DIR})
 target_link_libraries(MPS
     PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
-    PRIVATE ${VTK_LIBRARIES} ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
+    PRIVATE ${VTK_LIBRARIES} ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY} ${HYPRE_LIBRARY}
+            MPI::MPI_CXX)
 target_sources(MPS PRIVATE generation/ParticleGenerator.cpp)
 vtk_module_autoinit(TARGETS MPS MODULES ${VTK_LIBRARIES})

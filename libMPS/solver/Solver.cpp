@@ -50,9 +50,12 @@ Solver::Solver(const io::Case& caseDir, ParticleSet particles)
         solution.fatal("reorderInterval must be 0 (never) or a number of steps",
                        solution.entry("reorderInterval").line);
     const io::Dictionary& pressureDict = solution.subDict("pressure");
-    pressure::pressureSources().checkKeywords(
-        pressureDict, {"solver", "preconditioner", "tolerance", "maxIter", "clampNegative",
-                       "relaxation", "source"});
+    std::vector<std::string> pressureKeywords{"solver",        "preconditioner", "tolerance",
+                                              "maxIter",       "clampNegative",  "relaxation",
+                                              "source"};
+    for (const auto& name : pressure::linearSolvers().names())
+        pressureKeywords.push_back(name + "Coeffs");
+    pressure::pressureSources().checkKeywords(pressureDict, pressureKeywords);
     linearSolver_ = pressure::linearSolvers().select(pressureDict, "solver");
     pressureSource_ = pressure::pressureSources().select(
         pressureDict, "source", io::Default{"numberDensity"}, kernel_, properties_.rho);
