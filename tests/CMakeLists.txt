@@ -21,6 +21,7 @@ mps_unit_test(testOperators unit/operators/OperatorsTest.cpp)
 mps_unit_test(testOperatorModels unit/operators/GradientModelTest.cpp
                                  unit/operators/LaplacianModelTest.cpp)
 mps_unit_test(testPressure unit/pressure/PressureEquationTest.cpp)
+mps_unit_test(testBoomerAMG unit/pressure/BoomerAMGSolverTest.cpp)
 mps_unit_test(testKhayyerGotohSources unit/pressure/KhayyerGotohSourceTest.cpp)
 mps_unit_test(testNumberDensityRate unit/operators/NumberDensityRateTest.cpp)
 mps_unit_test(testFreeSurface unit/freeSurface/FreeSurfaceTest.cpp)

@@ -6,6 +6,12 @@
 
 namespace mps::parallel {
 
+namespace {
+bool startedFlag = false;
+}
+
+bool MPIEnvironment::started() { return startedFlag; }
+
 MPIEnvironment& MPIEnvironment::instance()
 {
     // a function-local static: constructed on first use, destroyed at exit after every static
@@ -27,6 +33,7 @@ MPIEnvironment::MPIEnvironment()
     }
     MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
     MPI_Comm_size(MPI_COMM_WORLD, &size_);
+    startedFlag = true;
 }
 
 MPIEnvironment::~MPIEnvironment()

@@ -14,6 +14,8 @@ public:
     /// Initialises MPI (MPI_THREAD_FUNNELED: only the master thread calls MPI; the OpenMP
     /// loops of libMPS do not) on the first call.
     static MPIEnvironment& instance();
+    /// Whether instance() has been called (MPI started by it or found running).
+    static bool started();
 
     MPIEnvironment(const MPIEnvironment&) = delete;
     MPIEnvironment& operator=(const MPIEnvironment&) = delete;

@@ -2,6 +2,7 @@
 // pinned; PCG and CHOLMOD agree on one system.
 
 #include "../TestLattice.hpp"
+#include "PressureSystem.hpp"
 #include "kernel/KoshizukaOkaWeight.hpp"
 #include "freeSurface/NumberDensitySurface.hpp"
 #include "neighbours/CellList.hpp"
@@ -20,23 +21,7 @@ namespace {
 
 constexpr scalar L0 = 0.01, dt = 1e-3, rho = 1000;
 
-struct System
-{
-    ParticleSet particles;
-    kernel::Kernel kernel{std::make_unique<kernel::KoshizukaOkaWeight>(), 2.1 * L0, 2.1 * L0,
-                          2.1 * L0, L0, 2};
-    NeighbourList list;
-    kernel::PairWeights weights;
-
-    explicit System(ParticleSet p) : particles(std::move(p))
-    {
-        CellList(2).build(particles, kernel.maxRadius(), list);
-        kernel.weigh(list, weights);
-        operators::numberDensity(particles, list, weights.numberDensity, particles.numberDensity);
-        freeSurface::NumberDensitySurface(0.97, kernel.n0())
-            .detect(particles, list, particles.numberDensity, particles.freeSurface);
-    }
-};
+using System = test::PressureSystem;
 
 /// A compressed block: a 12 x 12 lattice squeezed by 2 % so that the inside has n > n0.
 ParticleSet squeezedBlock()
