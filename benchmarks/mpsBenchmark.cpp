@@ -4,12 +4,15 @@
 // output (fields and VTK), threads and peak memory.
 //     build/bin/mpsBenchmark                       the table of benchmarks/results.md
 //     build/bin/mpsBenchmark --benchmark_filter=Solvers   the PPE solver comparison
-// Environment: MPS_BENCH_STEPS (measured steps, default 50), MPS_BENCH_WARMUP (default 200).
+//     build/bin/mpsBenchmark --benchmark_filter=BoomerAMG BoomerAMG-PCG at the three spacings
+// Environment: MPS_BENCH_STEPS (measured steps, default 50), MPS_BENCH_WARMUP (default 200),
+// MPS_BENCH_BOOMERAMG_COEFFS (entries of BoomerAMGCoeffs, e.g. "setupInterval 4;").
 
 #include "generation/ParticleGenerator.hpp"
 #include "io/Case.hpp"
 #include "io/TimeDirectory.hpp"
 #include "io/VTKWriter.hpp"
+#include "pressure/BoomerAMGSolver.hpp"
 #include "pressure/CholmodSolver.hpp"
 #include "solver/Solver.hpp"
 
@@ -48,6 +51,17 @@ void replaceEntry(const fs::path& file, const std::string& keyword, const std::s
     std::ofstream(file) << text;
 }
 
+/// Insert text on a line of its own after the line of keyword's entry.
+void insertAfterEntry(const fs::path& file, const std::string& keyword, const std::string& text)
+{
+    std::ifstream in(file);
+    std::string content((std::istreambuf_iterator<char>(in)), {});
+    std::smatch m;
+    if (std::regex_search(content, m, std::regex("\\n\\s*" + keyword + "\\s+[^;\\n]*;[^\\n]*")))
+        content.insert(static_cast<std::size_t>(m.position(0) + m.length(0)), "\n    " + text);
+    std::ofstream(file) << content;
+}
+
 /// A copy of tutorials/damBreak at spacing L0 with the given pressure solver (empty: the
 /// tutorial's own).
 fs::path prepareCase(scalar L0, const std::string& solver, const std::string& preconditioner)
@@ -68,6 +82,10 @@ fs::path prepareCase(scalar L0, const std::string& solver, const std::string& pr
         replaceEntry(dir / "system" / "mpsSolution", "solver", solver);
         replaceEntry(dir / "system" / "mpsSolution", "preconditioner", preconditioner);
     }
+    const char* coeffs = std::getenv("MPS_BENCH_BOOMERAMG_COEFFS");
+    if (coeffs && solver == "BoomerAMG")
+        insertAfterEntry(dir / "system" / "mpsSolution", "solver",
+                         std::string("BoomerAMGCoeffs { ") + coeffs + " }");
     return dir;
 }
 
@@ -117,6 +135,15 @@ void runDamBreak(benchmark::State& state, scalar L0, const std::string& solver,
     if (const auto* cholmod = dynamic_cast<const pressure::CholmodSolver*>(&mps.linearSolver()))
         state.counters["symbolicReuse"] =
             static_cast<double>(cholmod->symbolicReuses()) / static_cast<double>(cholmod->solves());
+    if (const auto* amg = dynamic_cast<const pressure::BoomerAMGSolver*>(&mps.linearSolver()))
+    {
+        state.counters["AMG setups/solve"] =
+            static_cast<double>(amg->setups()) / static_cast<double>(amg->solves());
+        state.counters["% solve in AMG setup"] = 100 * amg->setupSeconds() / amg->seconds();
+        state.SetLabel(amg->controls().mode + " " + amg->controls().coarsening + " " +
+                       amg->controls().smoother + " setupInterval " +
+                       std::to_string(amg->controls().setupInterval));
+    }
     // output: one time directory (binary, as the tutorial writes) and one VTK file
     {
         const auto start = std::chrono::steady_clock::now();
@@ -141,10 +168,17 @@ void DamBreak(benchmark::State& state)
 
 void Solvers(benchmark::State& state)
 {
-    static const char* names[][2] = {{"PCG", "DIC"}, {"PCG", "diagonal"}, {"CHOLMOD", "DIC"}};
+    static const char* names[][2] = {
+        {"PCG", "DIC"}, {"PCG", "diagonal"}, {"CHOLMOD", "DIC"}, {"BoomerAMG", "diagonal"}};
     state.SetLabel(std::string(names[state.range(0)][0]) + " " +
-                   (state.range(0) == 2 ? "" : names[state.range(0)][1]));
+                   (state.range(0) >= 2 ? "" : names[state.range(0)][1]));
     runDamBreak(state, 0.01, names[state.range(0)][0], names[state.range(0)][1]);
+}
+
+void BoomerAMG(benchmark::State& state)
+{
+    const scalar L0 = 1e-4 * static_cast<scalar>(state.range(0));
+    runDamBreak(state, L0, "BoomerAMG", "diagonal");
 }
 
 } // namespace
@@ -152,7 +186,9 @@ void Solvers(benchmark::State& state)
 // spacing in units of 0.1 mm: 0.01, 0.005, 0.0025 m
 BENCHMARK(DamBreak)->Arg(100)->Arg(50)->Arg(25)->Iterations(1)->UseManualTime()
     ->Unit(benchmark::kSecond);
-BENCHMARK(Solvers)->DenseRange(0, 2)->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
+BENCHMARK(Solvers)->DenseRange(0, 3)->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
+BENCHMARK(BoomerAMG)->Arg(100)->Arg(50)->Arg(25)->Iterations(1)->UseManualTime()
+    ->Unit(benchmark::kSecond);
 // a coarse, quick case for the smoke test
 BENCHMARK(DamBreak)->Name("Smoke")->Arg(400)->Iterations(1)->UseManualTime();
 

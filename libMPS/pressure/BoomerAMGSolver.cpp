@@ -172,9 +172,9 @@ BoomerAMGSolver::Controls readControls(const io::Dictionary& dict)
     c.tolerance = dict.getOrDefault<scalar>("tolerance", c.tolerance);
     c.maxIter = dict.getOrDefault<label>("maxIter", c.maxIter);
     const io::Dictionary coeffs = io::coeffsDict(dict, "BoomerAMG");
-    const std::vector<std::string> keywords{"mode",    "coarsening",      "smoother",
-                                            "sweeps",  "strongThreshold", "cycle",
-                                            "setupInterval"};
+    const std::vector<std::string> keywords{
+        "mode",  "coarsening",    "smoother",        "sweeps", "strongThreshold",
+        "cycle", "setupInterval", "aggressiveLevels"};
     for (const auto& entry : coeffs.entries())
     {
         if (std::find(keywords.begin(), keywords.end(), entry.keyword) != keywords.end())
@@ -193,6 +193,10 @@ BoomerAMGSolver::Controls readControls(const io::Dictionary& dict)
     c.sweeps = coeffs.getOrDefault<label>("sweeps", c.sweeps);
     c.strongThreshold = coeffs.getOrDefault<scalar>("strongThreshold", c.strongThreshold);
     c.setupInterval = coeffs.getOrDefault<label>("setupInterval", c.setupInterval);
+    c.aggressiveLevels = coeffs.getOrDefault<label>("aggressiveLevels", c.aggressiveLevels);
+    if (c.aggressiveLevels < 0)
+        coeffs.fatal("BoomerAMGCoeffs aggressiveLevels must not be negative",
+                     coeffs.entry("aggressiveLevels").line);
     if (c.sweeps < 1)
         coeffs.fatal("BoomerAMGCoeffs sweeps must be at least 1", coeffs.entry("sweeps").line);
     if (!(c.strongThreshold > 0 && c.strongThreshold < 1))
@@ -240,7 +244,7 @@ BoomerAMGSolver::BoomerAMGSolver(const Controls& controls)
     };
     if (!known(modes(), controls_.mode) || !known(coarsenings(), controls_.coarsening) ||
         !known(smoothers(), controls_.smoother) || !known(cycles(), controls_.cycle) ||
-        controls_.sweeps < 1 || controls_.setupInterval < 1)
+        controls_.sweeps < 1 || controls_.setupInterval < 1 || controls_.aggressiveLevels < 0)
         throw FatalError("BoomerAMG: invalid coefficients");
     HypreLibrary::ensure();
 }
@@ -250,8 +254,9 @@ BoomerAMGSolver::BoomerAMGSolver(const io::Dictionary& dict) : BoomerAMGSolver(r
     const Controls& c = controls_;
     std::cout << "    tolerance " << c.tolerance << ", maxIter " << c.maxIter << ", mode " << c.mode
               << ", coarsening " << c.coarsening << ", smoother " << c.smoother << " x "
-              << c.sweeps << ", strongThreshold " << c.strongThreshold << ", cycle " << c.cycle
-              << ", setupInterval " << c.setupInterval << std::endl;
+              << c.sweeps << ", strongThreshold " << c.strongThreshold << ", aggressiveLevels "
+              << c.aggressiveLevels << ", cycle " << c.cycle << ", setupInterval "
+              << c.setupInterval << std::endl;
 }
 
 BoomerAMGSolver::~BoomerAMGSolver() = default;
@@ -293,6 +298,7 @@ SolverPerformance BoomerAMGSolver::solve(const SparseMatrix& A, const VectorX& b
         HYPRE_BoomerAMGSetCoarsenType(h.amg, coarseningTypes().at(c.coarsening));
         HYPRE_BoomerAMGSetStrongThreshold(h.amg, c.strongThreshold);
         HYPRE_BoomerAMGSetCycleType(h.amg, cycleTypes().at(c.cycle));
+        HYPRE_BoomerAMGSetAggNumLevels(h.amg, static_cast<HYPRE_Int>(c.aggressiveLevels));
         const auto [down, up] = smootherTypes().at(c.smoother);
         HYPRE_BoomerAMGSetCycleRelaxType(h.amg, down, 1);
         HYPRE_BoomerAMGSetCycleRelaxType(h.amg, up, 2);

@@ -14,8 +14,9 @@
 //           smoother        GaussSeidel; // GaussSeidel | symGaussSeidel | l1GaussSeidel | l1Jacobi | Chebyshev
 //           sweeps          1;      // smoothing sweeps before and after each coarse correction
 //           strongThreshold 0.25;   // strength of connection, in (0, 1)
+//           aggressiveLevels 1;     // finest levels coarsened aggressively (cheaper set-up)
 //           cycle           V;      // V | W
-//           setupInterval   1;      // build the hierarchy every this many solves
+//           setupInterval   4;      // build the hierarchy every this many solves
 //       }
 //   }
 // The defaults are the measured best for the dam break (docs/method.md, benchmarks/results.md).
@@ -47,8 +48,9 @@ public:
         word smoother = "GaussSeidel";
         label sweeps = 1;
         scalar strongThreshold = 0.25;
+        label aggressiveLevels = 1;
         word cycle = "V";
-        label setupInterval = 1;
+        label setupInterval = 4;
     };
 
     explicit BoomerAMGSolver(const Controls& controls);

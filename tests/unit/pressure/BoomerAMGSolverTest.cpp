@@ -294,7 +294,8 @@ TEST(BoomerAMGSolver, readsTheToleranceAndItsCoefficientsFromThePressureDictiona
     auto solver = pressure::linearSolvers().select(
         parse("solver BoomerAMG;\ntolerance 1e-6;\nmaxIter 50;\nBoomerAMGCoeffs\n{\n    mode "
               "AMG;\n    coarsening PMIS;\n    smoother l1Jacobi;\n    sweeps 2;\n"
-              "    strongThreshold 0.5;\n    cycle W;\n    setupInterval 4;\n}\n"),
+              "    strongThreshold 0.5;\n    cycle W;\n    setupInterval 4;\n"
+              "    aggressiveLevels 1;\n}\n"),
         "solver");
     const auto* amg = dynamic_cast<const pressure::BoomerAMGSolver*>(solver.get());
     ASSERT_NE(amg, nullptr);
@@ -308,6 +309,7 @@ TEST(BoomerAMGSolver, readsTheToleranceAndItsCoefficientsFromThePressureDictiona
     EXPECT_EQ(c.strongThreshold, 0.5);
     EXPECT_EQ(c.cycle, "W");
     EXPECT_EQ(c.setupInterval, 4);
+    EXPECT_EQ(c.aggressiveLevels, 1);
     // every coarsening, smoother and cycle solves the dam-break PPE
     const PPE& e = damBreak();
     for (const auto& coarsening : pressure::BoomerAMGSolver::coarsenings())
@@ -316,6 +318,7 @@ TEST(BoomerAMGSolver, readsTheToleranceAndItsCoefficientsFromThePressureDictiona
             {
                 auto k = controls("PCG", 1e-8, 500);
                 k.coarsening = coarsening, k.smoother = smoother, k.cycle = cycle;
+                k.aggressiveLevels = cycle == "V" ? 1 : 0;
                 pressure::BoomerAMGSolver s(k);
                 pressure::VectorX x = pressure::VectorX::Zero(e.b.size());
                 EXPECT_TRUE(s.solve(e.A, e.b, x).converged)
@@ -338,7 +341,7 @@ TEST(BoomerAMGSolver, anUnknownCoefficientIsAnErrorNamingTheFileTheLineAndTheKey
         EXPECT_EQ(e.message(), "unknown keyword smother in dictionary "
                                "\"system/mpsSolution/pressure/BoomerAMGCoeffs\"; valid keywords: "
                                "mode coarsening smoother sweeps strongThreshold cycle "
-                               "setupInterval");
+                               "setupInterval aggressiveLevels");
         EXPECT_EQ(e.file(), "system/mpsSolution");
         EXPECT_EQ(e.line(), 5);
     }
