@@ -16,7 +16,8 @@
 //           strongThreshold 0.25;   // strength of connection, in (0, 1)
 //           aggressiveLevels 1;     // finest levels coarsened aggressively (cheaper set-up)
 //           cycle           V;      // V | W
-//           setupInterval   4;      // build the hierarchy every this many solves
+//           setupInterval   1;      // build the hierarchy every this many solves (4: faster,
+//                                   // but a restarted run is no longer bit for bit)
 //       }
 //   }
 // The defaults are the measured best for the dam break (docs/method.md, benchmarks/results.md).
@@ -50,7 +51,7 @@ public:
         scalar strongThreshold = 0.25;
         label aggressiveLevels = 1;
         word cycle = "V";
-        label setupInterval = 4;
+        label setupInterval = 1;
     };
 
     explicit BoomerAMGSolver(const Controls& controls);

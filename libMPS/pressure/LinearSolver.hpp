@@ -3,6 +3,7 @@
 // system/mpsSolution's pressure { } from the table linearSolvers():
 //   PCG      Eigen's conjugate gradient, with a preconditioner (PCGSolver.hpp)
 //   CHOLMOD  SuiteSparse's sparse Cholesky factorisation (CholmodSolver.hpp)
+//   BoomerAMG  hypre's algebraic multigrid, as CG preconditioner or alone (BoomerAMGSolver.hpp)
 
 #include "core/Types.hpp"
 #include "io/SelectionTable.hpp"
