@@ -26,6 +26,7 @@ add_library(MPS SHARED
     neighbours/CellList.cpp
     operators/Operators.cpp
     operators/NumberDensityRate.cpp
+    operators/DensityDiffusionMolteniColagrossi2009.cpp
     operators/GradientModel.cpp
     operators/GradientKoshizukaOka1996.cpp
     operators/GradientKhayyerGotoh2011.cpp
@@ -56,10 +57,12 @@ add_library(MPS SHARED
     pressure/NumberDensitySource.cpp
     pressure/PressureEquation.cpp
     pressure/PressureSource.cpp
+    pressure/WeaklyCompressibleJandaghianShakibaeinia2020.cpp
     solver/Domain.cpp
     solver/PhaseTimer.cpp
     solver/PhysicalProperties.cpp
     solver/PositionUpdate.cpp
+    solver/PressureScheme.cpp
     solver/SetDeltaT.cpp
     solver/Solver.cpp
     solver/StepReport.cpp

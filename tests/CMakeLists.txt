@@ -32,6 +32,7 @@ mps_unit_test(testBoundaries unit/boundaries/WallRepulsionTest.cpp)
 mps_unit_test(testSelection unit/io/SelectionTableTest.cpp)
 mps_unit_test(testWallPressure unit/boundaries/WallPressureTest.cpp)
 mps_unit_test(testPressureSensor unit/functionObjects/PressureSensorTest.cpp)
+mps_unit_test(testWeaklyCompressible unit/pressure/WeaklyCompressibleTest.cpp)
 
 # Regression tests: coarse tutorial runs (seconds each), labelled "regression"; the same
 # cases at full resolution are labelled "validation".

@@ -43,8 +43,8 @@ Solver::Solver(const io::Case& caseDir, ParticleSet particles)
 
     const io::Dictionary solution = caseDir.readDict("system/mpsSolution");
     solution.checkKeywords(
-        {"pressure", "freeSurface", "collision", "wallRepulsion", "wallPressure", "shifting",
-         "reorderInterval"});
+        {"pressureScheme", "pressure", "freeSurface", "collision", "wallRepulsion", "wallPressure",
+         "shifting", "reorderInterval"});
     reorderInterval_ = solution.getOrDefault<label>("reorderInterval", 10);
     if (reorderInterval_ < 0)
         solution.fatal("reorderInterval must be 0 (never) or a number of steps",
@@ -66,11 +66,25 @@ Solver::Solver(const io::Case& caseDir, ParticleSet particles)
                                                    properties_.rho, properties_.g);
     shifting_ = shifting::selectShifting(solution.subDictOrEmpty("shifting"), properties_.L0);
     escaped_ = particles_.count(ParticleType::inactive);
+    schemeContext_.reset(new SchemeContext{particles_, properties_, kernel_, neighbours_, weights_,
+                                           [this] { findNeighbours(); },
+                                           [this](scalar dt) { semiImplicitStep(dt); },
+                                           lastSolve_, *laplacian_, *freeSurface_, *wallPressure_,
+                                           *shifting_, timer_});
+    scheme_ = selectPressureScheme(solution.subDictOrEmpty("pressureScheme"), *schemeContext_);
 }
 
 void Solver::step(scalar dt, label timeIndex)
 {
     reorder(timeIndex);
+    scheme_->advance(dt);
+    removeEscaped();
+    checkSolution(dt);
+}
+
+// pressureScheme semiImplicit: the paper's step
+void Solver::semiImplicitStep(scalar dt)
+{
     findNeighbours();
     recordStartOfStep();
     predict(dt);
@@ -81,8 +95,6 @@ void Solver::step(scalar dt, label timeIndex)
     solvePressure(dt);
     correct(dt);
     shiftParticles();
-    removeEscaped();
-    checkSolution(dt);
 }
 
 // Sorting by cell changes no physics, only where each particle sits in memory.

@@ -2,8 +2,14 @@
 // The MPS solver: the prediction-correction step of Wu, Tan & Xing 2014, §2-4, with every
 // model chosen once from the case's dictionaries before the time loop.
 //
-// One step, as in the paper:
+// One step:
 //   reorder               every few steps, sort the particles by cell (memory locality only)
+//   pressureScheme        advance r, v, p by dt (solver/PressureScheme.hpp): semiImplicit (the
+//                         default, below) or weaklyCompressible (explicit substeps, pressure/
+//                         WeaklyCompressibleJandaghianShakibaeinia2020.hpp)
+//   removeEscaped         particles leaving the domain are deactivated
+//
+// The semi-implicit step, as in the paper:
 //   findNeighbours        cell list at r^n
 //   recordStartOfStep     the PPE source notes what it needs of r^n, v^n (the error-
 //                         compensating source: n^n, Dn/Dt^n; the others nothing)
@@ -18,7 +24,6 @@
 //   correct               v^{n+1} = v* - dt/rho grad p^{n+1}, r^{n+1}                (eqs. 5, 6)
 //                         (grad: the gradient model, system/mpsSchemes `gradient`)
 //   shiftParticles        not in the paper: particle shifting (model none by default)
-//   removeEscaped         particles leaving the domain are deactivated
 
 #include "boundaries/WallPressure.hpp"
 #include "boundaries/WallRepulsion.hpp"
@@ -37,6 +42,7 @@
 #include "solver/PhaseTimer.hpp"
 #include "solver/PhysicalProperties.hpp"
 #include "solver/PositionUpdate.hpp"
+#include "solver/PressureScheme.hpp"
 
 #include <memory>
 
@@ -47,6 +53,9 @@ class Solver
 {
 public:
     Solver(const io::Case& caseDir, ParticleSet particles);
+    /// The pressure scheme holds references into the Solver: it is neither copied nor moved.
+    Solver(const Solver&) = delete;
+    Solver& operator=(const Solver&) = delete;
 
     /// Advance the particles by dt; timeIndex (the number of the step being taken) decides
     /// when the particles are reordered, so that a restarted run reorders as the
@@ -62,6 +71,7 @@ public:
     const kernel::Kernel& kernel() const { return kernel_; }
     const pressure::SolverPerformance& lastSolve() const { return lastSolve_; }
     const pressure::LinearSolver& linearSolver() const { return *linearSolver_; }
+    const PressureScheme& pressureScheme() const { return *scheme_; }
     label escapedParticles() const { return escaped_; }
     const PhaseTimer& timer() const { return timer_; }
     /// The same timer, for the application to add its own phases (output).
@@ -70,6 +80,7 @@ public:
 private:
     // The verbs of one step
     void reorder(label timeIndex);
+    void semiImplicitStep(scalar dt);
     void findNeighbours();
     void recordStartOfStep();
     void predict(scalar dt);
@@ -101,6 +112,8 @@ private:
     std::unique_ptr<boundaries::WallPressure> wallPressure_;
     std::unique_ptr<shifting::ParticleShifting> shifting_;
     std::unique_ptr<PositionUpdate> positionUpdate_;
+    std::unique_ptr<SchemeContext> schemeContext_; ///< what the pressure scheme borrows
+    std::unique_ptr<PressureScheme> scheme_;
 
     vectorField positionOld_, velocityOld_, velocityStar_, work_;
     pressure::SolverPerformance lastSolve_;

@@ -16,11 +16,7 @@ void reportTimeStep(std::ostream& os, const io::Time& time, const Solver& solver
 
 void reportStep(std::ostream& os, const Solver& solver)
 {
-    const auto& perf = solver.lastSolve();
-    os << perf.solverName << ":  Solving for p, Initial residual = " << perf.initialResidual
-       << ", Final residual = " << perf.finalResidual << ", No Iterations " << perf.iterations
-       << "\n";
-    if (!perf.converged) os << "--> WARNING: the pressure solver did not converge" << "\n";
+    solver.pressureScheme().report(os);
     const ParticleSet& particles = solver.particles();
     os << "Particles: " << particles.count(ParticleType::fluid) << " fluid, "
        << std::count(particles.freeSurface.begin(), particles.freeSurface.end(), 1)

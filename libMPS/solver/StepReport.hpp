@@ -12,7 +12,8 @@ namespace mps::solver {
 /// "Courant Number max: ...", "deltaT = ...", "Time = ..." for the step about to be taken.
 void reportTimeStep(std::ostream& os, const io::Time& time, const Solver& solver);
 
-/// The pressure solver's residuals and iterations, and the fluid and free-surface counts.
+/// The pressure scheme's line (the PPE's residuals and iterations, or the substeps), and the
+/// fluid and free-surface counts.
 void reportStep(std::ostream& os, const Solver& solver);
 
 } // namespace mps::solver

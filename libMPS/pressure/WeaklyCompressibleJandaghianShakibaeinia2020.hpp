@@ -1,0 +1,78 @@
+#pragma once
+// A weakly compressible explicit MPS: the pressure from an equation of state instead of the
+// pressure Poisson equation, after the enhanced weakly compressible MPS of Jandaghian &
+// Shakibaeinia 2020 (Comput. Methods Appl. Mech. Eng. 360:112771; explicit MPS: Oochi et al.
+// 2010, Shakibaeinia & Jin 2010). Selected by pressureScheme { model weaklyCompressible; }.
+//   Drho_i/Dt = -rho_i <div u>_i + delta c0 re D_i                 continuity + density diffusion
+//     <div u>_i = d/n0 sum_j (u_j - u_i).r_ij/|r_ij|^2 w_ij      (the divergence of eq. 9's pair
+//                 vector, over fluid, wall and, with a wall-pressure model, dummy neighbours)
+//     D_i       the delta-MPS diffusion, operators/DensityDiffusionMolteniColagrossi2009.hpp
+//   p_i = c0^2 rho0/gamma [(rho_i/rho0)^gamma - 1]                 Tait (Monaghan 1994, J. Comput.
+//   Phys. 110:399) Du_i/Dt = -1/rho_i d/n0 sum_j (p_i + p_j) r_ij/|r_ij|^2 w_ij + nu <lap u>_i + g
+//             (the pairwise, momentum-conserving pressure gradient: equal and opposite pair
+//             forces; exact for a linear field inside a lattice)
+// with r_ij = r_j - r_i, the gradient's radius and weights, n0 its reference value. Wall
+// particles evolve a density too (they are at rest: their continuity sees the fluid moving
+// towards them); dummy particles take the wall-pressure model's pressure (Adami2012: the fluid
+// pressure extrapolated with rho g . r). Negative pressure is set to 0 in the momentum equation
+// (clampNegative yes): the pair term (p_i + p_j) of two particles at negative pressure pulls them
+// together, the tensile instability, which nothing here corrects; the density is kept.
+// Time integration: symplectic Euler in ceil(dt / (courant L0/c0)) substeps of each step dt of
+// controlDict: u^{k+1} = u^k + h a(r^k, rho^k, u^k); rho^{k+1} = rho^k + h Drho/Dt(r^k, u^{k+1});
+// r^{k+1} = r^k + h u^{k+1}; then the shifting model, every substep. No PPE, no free-surface
+// boundary condition (at the surface rho stays near rho0, so p near 0): the freeSurface detector
+// only flags particles for the shifting model and the output.
+// weaklyCompressibleCoeffs { soundSpeed c0 [m/s]; gamma 7; densityDiffusion 0.1; courant 0.2;
+// clampNegative yes; }. docs/method.md has the choices and their measured results.
+
+#include "solver/PressureScheme.hpp"
+
+namespace mps::pressure
+{
+
+/// The weakly compressible MPS: equation of state, continuity, explicit substeps.
+class WeaklyCompressibleJandaghianShakibaeinia2020 : public solver::PressureScheme
+{
+public:
+    /// From weaklyCompressibleCoeffs; the density of the fluid and wall particles from their
+    /// pressure by the inverse of the Tait equation.
+    WeaklyCompressibleJandaghianShakibaeinia2020(const io::Dictionary& dict,
+                                                 solver::SchemeContext& context);
+    word name() const override { return "weaklyCompressible"; }
+    void advance(scalar dt) override;
+    /// The number of substeps and the range of rho/rho0 - 1 over the fluid.
+    void report(std::ostream& os) const override;
+
+    /// p = c0^2 rho0/gamma ((rho/rho0)^gamma - 1)  [Tait; Monaghan 1994]
+    static scalar taitPressure(scalar rho, scalar rho0, scalar c0, scalar gamma);
+    /// The inverse: rho = rho0 (1 + gamma p/(rho0 c0^2))^(1/gamma).
+    static scalar taitDensity(scalar p, scalar rho0, scalar c0, scalar gamma);
+
+    /// ceil(dt / (courant L0 / c0)): the substeps of a step dt.
+    label substeps(scalar dt) const;
+    scalar soundSpeed() const { return c0_; }
+    /// rho of every particle (that of the dummy particles is not used).
+    const scalarField& density() const { return density_; }
+
+private:
+    void initialWallPressure();
+    void followReordering();
+    void substep(scalar h);
+    void equationOfState();
+    void accelerate(scalar h);
+    void continuity(scalar h);
+    void move(scalar h);
+
+    solver::SchemeContext& context_;
+    scalar c0_ = 0, gamma_ = 7, delta_ = 0.1, courant_ = 0.2;
+    bool clampNegative_ = true;
+    scalar alpha_ = 0; ///< artificial viscosity
+    scalarField density_;
+    labelField densityIds_; ///< the ids in the order of density_ (the Solver reorders)
+    scalarField divergence_, diffusion_;
+    vectorField acceleration_;
+    label lastSubsteps_ = 0;
+    bool logged_ = false;
+};
+
+} // namespace mps::pressure
