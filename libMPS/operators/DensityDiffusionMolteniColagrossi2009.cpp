@@ -1,7 +1,6 @@
 #include "operators/DensityDiffusionMolteniColagrossi2009.hpp"
 
-namespace mps::operators
-{
+namespace mps::operators {
 
 void densityDiffusion(const ParticleSet& particles, const NeighbourList& list,
                       const std::vector<scalar>& K, scalar c, const scalarField& rho,

@@ -16,8 +16,7 @@
 #include "kernel/Kernel.hpp"
 #include "particles/ParticleSet.hpp"
 
-namespace mps::operators
-{
+namespace mps::operators {
 
 /// D_i for every fluid and wall particle (0 for the others); hydrostaticSlope = rho0 g / c0^2.
 void densityDiffusion(const ParticleSet& particles, const NeighbourList& list,

@@ -9,11 +9,9 @@
 #include <limits>
 #include <unordered_map>
 
-namespace mps::pressure
-{
+namespace mps::pressure {
 
-namespace
-{
+namespace {
 const bool added = solver::pressureSchemes().add<WeaklyCompressibleJandaghianShakibaeinia2020>(
     "weaklyCompressible");
 
@@ -42,7 +40,7 @@ WeaklyCompressibleJandaghianShakibaeinia2020::WeaklyCompressibleJandaghianShakib
 {
     const io::Dictionary dict = io::coeffsDict(parent, "weaklyCompressible");
     dict.checkKeywords({"soundSpeed", "gamma", "densityDiffusion", "courant", "clampNegative",
-                        "artificialViscosity"});
+                        "artificialViscosity", "wallParticles"});
     if (!dict.found("soundSpeed"))
         dict.fatal("weaklyCompressibleCoeffs needs soundSpeed, the speed of sound c0 in m/s "
                    "(about 10 times the fastest flow speed)",
@@ -53,6 +51,9 @@ WeaklyCompressibleJandaghianShakibaeinia2020::WeaklyCompressibleJandaghianShakib
     courant_ = dict.getOrDefault<scalar>("courant", 0.2);
     clampNegative_ = dict.getOrDefault<bool>("clampNegative", true);
     alpha_ = dict.getOrDefault<scalar>("artificialViscosity", 0.0);
+    extrapolatedWalls_ =
+        dict.getWordOrDefault("wallParticles", {"continuity", "extrapolated"}, "continuity") ==
+        "extrapolated";
     if (c0_ <= 0) dict.fatal("soundSpeed must be positive (m/s)", lineOf(dict, "soundSpeed"));
     if (gamma_ < 1) dict.fatal("gamma must be at least 1", lineOf(dict, "gamma"));
     if (delta_ < 0)
@@ -84,18 +85,27 @@ WeaklyCompressibleJandaghianShakibaeinia2020::WeaklyCompressibleJandaghianShakib
 
 // createParticles gives the wall particles p = 0 (the PPE needs no initial pressure), but here it
 // is the initial state: at 0 the walls would give way under the fluid. A fresh start (every
-// wall at p = 0) takes Adami et al.'s extrapolation (WallPressureAdami2012.hpp, eq. 27) from the
-// fluid neighbours; a restart keeps the written pressure.
+// wall at p = 0) takes the extrapolation from the fluid; a restart keeps the written pressure.
 void WeaklyCompressibleJandaghianShakibaeinia2020::initialWallPressure()
 {
-    ParticleSet& particles = context_.particles;
-    const std::size_t n = particles.size();
-    for (std::size_t i = 0; i < n; ++i)
+    const ParticleSet& particles = context_.particles;
+    for (std::size_t i = 0; i < particles.size(); ++i)
         if (particles.type[i] == ParticleType::wall && particles.pressure[i] != 0) return;
     context_.findNeighbours();
+    extrapolateWallPressure();
+}
+
+// p_w = sum_f w_wf [p_f + rho0 g.(r_w - r_f)] / sum_f w_wf over the fluid neighbours f
+// [Adami et al. 2012, eq. 27, as WallPressureAdami2012.hpp; walls at rest]
+void WeaklyCompressibleJandaghianShakibaeinia2020::extrapolateWallPressure()
+{
+    ParticleSet& particles = context_.particles;
     const NeighbourList& list = context_.neighbours;
     const std::vector<scalar>& w = context_.weights.gradient;
     const scalar rho0 = context_.properties.rho;
+    const Vector& g = context_.properties.g;
+    const std::size_t n = particles.size();
+#pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
     {
         if (particles.type[i] != ParticleType::wall) continue;
@@ -105,10 +115,8 @@ void WeaklyCompressibleJandaghianShakibaeinia2020::initialWallPressure()
             const int j = list.index[k];
             if (!particles.isFluid(j) || w[k] <= 0) continue;
             sumW += w[k];
-            sumP +=
-                w[k] *
-                (particles.pressure[j] +
-                 rho0 * context_.properties.g.dot(particles.position[i] - particles.position[j]));
+            sumP += w[k] * (particles.pressure[j] +
+                            rho0 * g.dot(particles.position[i] - particles.position[j]));
         }
         particles.pressure[i] = sumW > 0 ? std::max(sumP / sumW, 0.0) : 0.0;
     }
@@ -165,6 +173,15 @@ void WeaklyCompressibleJandaghianShakibaeinia2020::substep(scalar h)
     equationOfState();
     {
         solver::PhaseTimer::Scope scope(context_.timer, "wall pressure");
+        if (extrapolatedWalls_)
+        {
+            extrapolateWallPressure();
+            ParticleSet& particles = context_.particles;
+            const scalar rho0 = context_.properties.rho;
+            for (std::size_t i = 0; i < particles.size(); ++i)
+                if (particles.type[i] == ParticleType::wall)
+                    density_[i] = taitDensity(particles.pressure[i], rho0, c0_, gamma_);
+        }
         context_.wallPressure.assign(context_.particles, context_.neighbours,
                                      context_.weights.gradient);
     }

@@ -23,12 +23,15 @@
 // boundary condition (at the surface rho stays near rho0, so p near 0): the freeSurface detector
 // only flags particles for the shifting model and the output.
 // weaklyCompressibleCoeffs { soundSpeed c0 [m/s]; gamma 7; densityDiffusion 0.1; courant 0.2;
-// clampNegative yes; }. docs/method.md has the choices and their measured results.
+// clampNegative yes; artificialViscosity 0; wallParticles continuity; }: artificialViscosity is
+// Monaghan's alpha as a Laplacian viscosity nu = alpha c0 re / (2 (d + 2)); wallParticles
+// extrapolated gives the wall particles the fluid pressure extrapolated as the dummies' (Adami
+// et al. 2012, eq. 27) instead of their own density's. docs/method.md has the choices and
+// their measured results.
 
 #include "solver/PressureScheme.hpp"
 
-namespace mps::pressure
-{
+namespace mps::pressure {
 
 /// The weakly compressible MPS: equation of state, continuity, explicit substeps.
 class WeaklyCompressibleJandaghianShakibaeinia2020 : public solver::PressureScheme
@@ -56,6 +59,7 @@ public:
 
 private:
     void initialWallPressure();
+    void extrapolateWallPressure();
     void followReordering();
     void substep(scalar h);
     void equationOfState();
@@ -67,6 +71,7 @@ private:
     scalar c0_ = 0, gamma_ = 7, delta_ = 0.1, courant_ = 0.2;
     bool clampNegative_ = true;
     scalar alpha_ = 0; ///< artificial viscosity
+    bool extrapolatedWalls_ = false; ///< wall particles: extrapolated pressure, not continuity
     scalarField density_;
     labelField densityIds_; ///< the ids in the order of density_ (the Solver reorders)
     scalarField divergence_, diffusion_;

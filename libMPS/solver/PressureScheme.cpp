@@ -2,8 +2,7 @@
 
 #include <ostream>
 
-namespace mps::solver
-{
+namespace mps::solver {
 
 PressureSchemeTable& pressureSchemes()
 {
@@ -11,8 +10,7 @@ PressureSchemeTable& pressureSchemes()
     return table;
 }
 
-namespace
-{
+namespace {
 const bool added = pressureSchemes().add<SemiImplicitScheme>("semiImplicit");
 }
 

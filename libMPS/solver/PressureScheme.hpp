@@ -24,8 +24,7 @@
 #include <functional>
 #include <iosfwd>
 
-namespace mps::solver
-{
+namespace mps::solver {
 
 /// What a pressure scheme borrows from the Solver.
 struct SchemeContext

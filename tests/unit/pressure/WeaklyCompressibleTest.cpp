@@ -22,8 +22,7 @@ using namespace mps;
 namespace fs = std::filesystem;
 using WC = pressure::WeaklyCompressibleJandaghianShakibaeinia2020;
 
-namespace
-{
+namespace {
 
 constexpr scalar rho0 = 1000, g = 9.81;
 
@@ -87,8 +86,7 @@ TEST(WeaklyCompressible, taitEquationOfState)
                     1e-9 * (1 + p));
 }
 
-namespace
-{
+namespace {
 
 /// A column in a tank with its neighbours and the eq. (10) Laplacian.
 struct DiffusionCase
