@@ -66,7 +66,8 @@ WeaklyCompressibleJandaghianShakibaeinia2020::WeaklyCompressibleJandaghianShakib
               << delta_ << ", courant " << courant_ << ", negative pressure "
               << (clampNegative_ ? "set to 0" : "kept") << " in the momentum equation\n"
               << "    no pressure Poisson equation (pressure { } is not used) and no free-surface "
-                 "condition: the freeSurface model flags particles for shifting and output only"
+                 "condition: the freeSurface model flags particles for shifting, wall pressure and "
+                 "output only"
               << std::endl;
     if (!context_.wallPressure.dummiesInGradient())
         std::cout << "    wall pressure none: the dummy particles carry no pressure, the walls "

@@ -21,7 +21,8 @@
 // controlDict: u^{k+1} = u^k + h a(r^k, rho^k, u^k); rho^{k+1} = rho^k + h Drho/Dt(r^k, u^{k+1});
 // r^{k+1} = r^k + h u^{k+1}; then the shifting model, every substep. No PPE, no free-surface
 // boundary condition (at the surface rho stays near rho0, so p near 0): the freeSurface detector
-// only flags particles for the shifting model and the output.
+// only flags particles for the shifting model, the wall-pressure model (Adami2012 skips flagged
+// sources) and the output.
 // weaklyCompressibleCoeffs { soundSpeed c0 [m/s]; gamma 7; densityDiffusion 0.1; courant 0.2;
 // clampNegative yes; artificialViscosity 0; wallParticles continuity; }: artificialViscosity is
 // Monaghan's alpha as a Laplacian viscosity nu = alpha c0 re / (2 (d + 2)); wallParticles
