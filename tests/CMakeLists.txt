@@ -63,3 +63,5 @@ mps_tutorial_test(regression.tutorialEnvironment "RegressionTutorialEnvironment.
 mps_tutorial_test(regression.setupFunctions "RegressionSetupFunctions.*" regression)
 mps_tutorial_test(validation.damBreak "ValidationDamBreak.*" validation)
 mps_tutorial_test(validation.damBreakWithObstacle "ValidationDamBreakWithObstacle.*" validation)
+mps_tutorial_test(validation.hydrostatic "ValidationHydrostatic.*" validation)
+mps_tutorial_test(validation.originalMPS "ValidationOriginalMPS.*" validation)

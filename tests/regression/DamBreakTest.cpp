@@ -2,8 +2,10 @@
 //   Regression (coarse, seconds): the Zhou et al. 1999 front reaches the downstream wall when
 //   the experiment's pressure starts to rise; the Koshizuka et al. 1995 front follows that
 //   experiment up to the obstacle; no particle is lost.
-//   Validation (the tutorials' own spacing): the Zhou wall pressure's first and second peaks;
-//   the obstacle case's front against Martin & Moyce 1952.
+//   Validation (the tutorials' own spacing, the enhanced preset; issue 15's criteria): the Zhou
+//   wall pressure at four heights, its first rise, second peak and noise, the front and the
+//   water heights; the obstacle case's front against its own experiment; the original MPS runs
+//   through both dam breaks.
 // Dimensionless time T = t sqrt(2g/L) (= t sqrt(g/H) for the Zhou case), front X = x/L,
 // pressure P = p/(rho g H).
 
@@ -180,6 +182,88 @@ TEST(RegressionDamBreak, withTheMixedSourceTheFrontStillArrivesWhenMeasured)
                                             "Selecting PPE source mixed\n    relaxation 0.2");
 }
 
+namespace {
+
+/// The models of a variant: system/mpsSolution includes system/mpsModels.<variant>.
+void selectVariant(const fs::path& caseDir, const std::string& variant)
+{
+    const fs::path solution = caseDir / "system" / "mpsSolution";
+    std::string text = test::readText(solution);
+    const std::string from = "#include \"mpsModels.improved\"";
+    const std::size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << solution;
+    text.replace(at, from.size(), "#include \"mpsModels." + variant + "\"");
+    std::ofstream(solution) << text;
+}
+
+/// Mean over from <= T <= to of the values.
+scalar windowMean(const std::vector<scalar>& T, const std::vector<scalar>& P, scalar from,
+                  scalar to)
+{
+    scalar sum = 0;
+    int count = 0;
+    for (std::size_t k = 0; k < T.size(); ++k)
+        if (T[k] >= from && T[k] <= to)
+        {
+            sum += P[k];
+            ++count;
+        }
+    return count > 0 ? sum / count : -1;
+}
+
+/// Moving average of P over a window of width T (the experiment is a filtered signal too).
+std::vector<scalar> smoothed(const std::vector<scalar>& T, const std::vector<scalar>& P,
+                             scalar width)
+{
+    std::vector<scalar> out(P.size());
+    std::size_t lo = 0, hi = 0;
+    scalar sum = 0;
+    for (std::size_t k = 0; k < P.size(); ++k)
+    {
+        while (hi < P.size() && T[hi] <= T[k] + width / 2) sum += P[hi++];
+        while (T[lo] < T[k] - width / 2) sum -= P[lo++];
+        out[k] = sum / static_cast<scalar>(hi - lo);
+    }
+    return out;
+}
+
+/// A column of a probes-format file as P = p/(rho g H) against T (the Zhou case's scales).
+struct Signal
+{
+    std::vector<scalar> T, P;
+};
+Signal zhouSignal(const fs::path& file, std::size_t column)
+{
+    const auto series = test::readProbes(file);
+    Signal s;
+    for (std::size_t k = 0; k < series.time.size(); ++k)
+    {
+        s.T.push_back(zhouT(series.time[k]));
+        s.P.push_back(series.values[k][column] / (rho * g * zhouH));
+    }
+    return s;
+}
+
+/// Mean over 3 <= T <= 4.5 of P averaged over T = 0.1 (the window of issue 15's criteria).
+scalar impactMean(const Signal& s) { return windowMean(s.T, smoothed(s.T, s.P, 0.1), 3.0, 4.5); }
+
+} // namespace
+
+TEST(RegressionDamBreak, enhancedCarriesTheWallPressureTheImprovedMPSLoses)
+{
+    // L0 = 0.02 m to T = 4.6: the mean averaged P at the 0.16 m sensor for 3 <= T <= 4.5 is
+    // 0.11 with the improved MPS and 0.29 with the enhanced preset (experiments 0.55)
+    fs::path caseDir;
+    runTutorial("damBreak", "damBreak-coarse-enhanced", "0.02", "1.15", "0.25", caseDir,
+                [](const fs::path& dir) { selectVariant(dir, "enhanced"); });
+    if (HasFatalFailure()) return;
+    const scalar mean = impactMean(zhouSignal(functionObjectFile(caseDir, "pressureSensor", "p"), 0));
+    std::cout << "enhanced, L0 = 0.02 m: mean P at the 0.16 m sensor for 3 <= T <= 4.5 " << mean
+              << " (improved MPS 0.11; experiments 0.55)\n";
+    EXPECT_GE(mean, 0.2);
+    expectFrontAtTheWallWhenMeasured(caseDir, "enhanced");
+}
+
 TEST(RegressionDamBreakWithObstacle, frontWithinTenPercentOfTheExperimentsUpToTheObstacle)
 {
     // L0 = 0.008 m (about 650 fluid particles); the front meets the obstacle at t = 0.14 s
@@ -206,22 +290,6 @@ TEST(RegressionDamBreakWithObstacle, frontWithinTenPercentOfTheExperimentsUpToTh
 
 namespace {
 
-/// Moving average of P over a window of width T (the experiment is a filtered signal too).
-std::vector<scalar> smoothed(const std::vector<scalar>& T, const std::vector<scalar>& P,
-                             scalar width)
-{
-    std::vector<scalar> out(P.size());
-    std::size_t lo = 0, hi = 0;
-    scalar sum = 0;
-    for (std::size_t k = 0; k < P.size(); ++k)
-    {
-        while (hi < P.size() && T[hi] <= T[k] + width / 2) sum += P[hi++];
-        while (T[lo] < T[k] - width / 2) sum -= P[lo++];
-        out[k] = sum / static_cast<scalar>(hi - lo);
-    }
-    return out;
-}
-
 /// Largest value of P for T in [from, to], and where.
 std::pair<scalar, scalar> peak(const std::vector<scalar>& T, const std::vector<scalar>& P,
                                scalar from, scalar to)
@@ -232,123 +300,211 @@ std::pair<scalar, scalar> peak(const std::vector<scalar>& T, const std::vector<s
     return best;
 }
 
+
+/// RMS over 3 <= T <= 4.5 of the raw signal about its average over T = 0.1.
+scalar rawNoise(const Signal& s)
+{
+    const auto averaged = smoothed(s.T, s.P, 0.1);
+    std::vector<scalar> square(s.P.size());
+    for (std::size_t k = 0; k < s.P.size(); ++k)
+        square[k] = (s.P[k] - averaged[k]) * (s.P[k] - averaged[k]);
+    return std::sqrt(windowMean(s.T, square, 3.0, 4.5));
+}
+
+/// RMS of h/H - h_exp/H over the measured points with T <= 5 of a Zhou water-height gauge.
+scalar waterHeightDeviation(const fs::path& caseDir, std::size_t gauge, const std::string& file)
+{
+    const auto h = test::readProbes(functionObjectFile(caseDir, "waterHeight", "waterHeight.dat"));
+    std::vector<scalar> T, hH;
+    for (std::size_t k = 0; k < h.time.size(); ++k)
+    {
+        T.push_back(zhouT(h.time[k]));
+        hH.push_back(h.values[k][gauge] / zhouH);
+    }
+    scalar sum2 = 0;
+    int points = 0;
+    for (const auto& row : test::readCsv(experiment("damBreak", file)))
+    {
+        if (row[0] > 5.0) continue;
+        const scalar d = test::interpolate(T, hH, row[0]) - row[1];
+        sum2 += d * d;
+        ++points;
+    }
+    return points > 0 ? std::sqrt(sum2 / points) : -1;
+}
+
 } // namespace
 
-TEST(ValidationDamBreak, wallPressureHasTheMeasuredFirstImpactAndASecondPeak)
+/// The Zhou case at the tutorial's spacing (L0 = 0.01 m) with the enhanced preset, run once for
+/// all of issue 15's criteria. Pressures are the wall sensors' (the experiments' transducer
+/// faces, system/controlDict); the point probes are printed beside them.
+class ValidationDamBreak : public ::testing::Test
 {
-    fs::path caseDir;
-    runTutorial("damBreak", "damBreak-validation", "", "", "0.5", caseDir);
-    if (HasFatalFailure()) return;
-
-    const auto probe = test::readProbes(functionObjectFile(caseDir, "probes", "p"));
-    std::vector<scalar> T, P;
-    for (std::size_t k = 0; k < probe.time.size(); ++k)
+protected:
+    static void SetUpTestSuite()
     {
-        T.push_back(zhouT(probe.time[k]));
-        P.push_back(probe.values[k][0] / (rho * g * zhouH));
+        runTutorial("damBreak", "damBreak-validation-enhanced", "", "", "0.5", caseDir_,
+                    [](const fs::path& dir) { selectVariant(dir, "enhanced"); });
+        // the run finished: mpsFoam's log ends as OpenFOAM's do
+        const fs::path log = caseDir_ / "log.mpsFoam";
+        ran_ = fs::exists(log) && test::readText(log).find("\nEnd\n") != std::string::npos;
     }
-    const auto Ps = smoothed(T, P, 0.1);
-    // the experiment (Buchner 2002): rise at T = 2.49, first peak 0.69 at T = 2.77, a plateau
-    // near 0.55, the second peak 0.88 at T = 5.83 when the overturning wave returns
-    const auto first = peak(T, Ps, 2.3, 3.5);
-    const auto plateau = peak(T, Ps, 4.0, 5.0);
-    const auto second = peak(T, Ps, 5.0, 7.5);
-    std::cout << "first impact " << first.first << " at T = " << first.second << "; plateau max "
-              << plateau.first << "; second peak " << second.first << " at T = " << second.second
-              << "\n";
-    EXPECT_GE(first.first, 0.5);
-    EXPECT_LE(first.first, 0.9);
-    EXPECT_GT(second.first, 1.2 * plateau.first) << "no second peak above the plateau";
+    void SetUp() override
+    {
+        ASSERT_TRUE(ran_) << "the enhanced run failed: see " << caseDir_ / "log.mpsFoam";
+    }
+    static Signal sensor016()
+    {
+        return zhouSignal(functionObjectFile(caseDir_, "pressureSensor", "p"), 0);
+    }
+    static Signal probe016() { return zhouSignal(functionObjectFile(caseDir_, "probes", "p"), 0); }
+
+    static inline fs::path caseDir_;
+    static inline bool ran_ = false;
+};
+
+TEST_F(ValidationDamBreak, enhancedRunsWithTheEnhancedModelsAndLosesNoParticle)
+{
+    const std::string log = test::readText(caseDir_ / "log.mpsFoam");
+    for (const std::string line : {"Selecting free-surface detection arc",
+                                   "Selecting wall pressure Adami2012",
+                                   "Selecting particle shifting Lind2012",
+                                   "Selecting PPE source mixed", "Selecting wall repulsion none"})
+        EXPECT_NE(log.find(line), std::string::npos) << line;
+    EXPECT_EQ(fluidParticles(caseDir_, latestTime(caseDir_)), fluidParticles(caseDir_, "0"));
+}
+
+TEST_F(ValidationDamBreak, meanWallPressureAtTheBuchnerSensorIsTheExperiments)
+{
+    // 0.267 H: Buchner 2002 and Lobovsky et al. 2014 both give 0.55 for 3 <= T <= 4.5
+    const scalar mean = impactMean(sensor016());
+    std::cout << "mean P at 0.16 m, 3 <= T <= 4.5: sensor " << mean << ", probe "
+              << impactMean(probe016()) << " (experiments 0.55)\n";
+    EXPECT_GE(mean, 0.44);
+    EXPECT_LE(mean, 0.66);
+}
+
+TEST_F(ValidationDamBreak, meanWallPressureLowOnTheWallIsLobovskys)
+{
+    // z = 0.01, 0.05, 0.1 H: Lobovsky et al. 2014's 0.75 / 0.69 / 0.65
+    const scalar measured[] = {0.75, 0.69, 0.65};
+    for (std::size_t k = 0; k < 3; ++k)
+    {
+        const scalar mean =
+            impactMean(zhouSignal(functionObjectFile(caseDir_, "lobovskySensors", "p"), k));
+        const scalar probe =
+            impactMean(zhouSignal(functionObjectFile(caseDir_, "probes", "p"), k + 1));
+        std::cout << "mean P at the Lobovsky height " << k + 1 << ": sensor " << mean
+                  << ", probe " << probe << " (experiment " << measured[k] << ")\n";
+        EXPECT_NEAR(mean, measured[k], 0.15 * measured[k]) << "height " << k + 1;
+    }
+}
+
+TEST_F(ValidationDamBreak, wallPressureRisesWhenTheExperimentsDo)
+{
+    // the averaged P at 0.16 m first reaches 0.1 by T = 2.9 (experiments: 2.49 and 2.77)
+    const Signal s = sensor016();
+    const auto averaged = smoothed(s.T, s.P, 0.1);
+    scalar rise = -1;
+    for (std::size_t k = 0; k < s.T.size() && rise < 0; ++k)
+        if (s.T[k] > 1.5 && averaged[k] >= 0.1) rise = s.T[k];
+    std::cout << "averaged P at 0.16 m reaches 0.1 at T = " << rise << "\n";
+    EXPECT_GT(rise, 0);
+    EXPECT_LE(rise, 2.9);
+}
+
+TEST_F(ValidationDamBreak, secondPeakIsBuchners)
+{
+    // the overturning wave's return: Buchner 2002, 0.88 at T = 5.83
+    const Signal s = sensor016();
+    const auto second = peak(s.T, smoothed(s.T, s.P, 0.1), 5.0, 7.5);
+    std::cout << "second peak " << second.first << " at T = " << second.second << "\n";
+    EXPECT_GE(second.first, 0.7);
+    EXPECT_LE(second.first, 1.1);
+}
+
+TEST_F(ValidationDamBreak, rawWallPressureIsNotNoise)
+{
+    const scalar noise = rawNoise(sensor016());
+    std::cout << "RMS of raw - averaged P at 0.16 m, 3 <= T <= 4.5: sensor " << noise
+              << ", probe " << rawNoise(probe016()) << "\n";
+    EXPECT_LT(noise, 0.06);
+}
+
+TEST_F(ValidationDamBreak, frontAndWaterHeightsAreZhous)
+{
+    const auto front =
+        test::readProbes(functionObjectFile(caseDir_, "surgeFront", "surgeFront.dat"));
+    // fluid particle centres stop about L0 short of the wall face
+    const scalar T = arrival(front, zhouWall - 1.5 * 0.01);
+    const scalar H1 = waterHeightDeviation(caseDir_, 0, "zhou_1999_exp_h1_openmps.csv");
+    const scalar H2 = waterHeightDeviation(caseDir_, 1, "zhou_1999_exp_h2_openmps.csv");
+    std::cout << "front at the wall at T = " << T << "; H1 / H2 RMS " << H1 << " / " << H2
+              << " H\n";
+    EXPECT_GE(T, 2.3);
+    EXPECT_LE(T, 2.7);
+    EXPECT_GE(H1, 0);
+    EXPECT_LE(H1, 0.035);
+    EXPECT_GE(H2, 0);
+    EXPECT_LE(H2, 0.035);
+}
+
+TEST(ValidationDamBreakWithObstacle, enhancedFrontWithinTenPercentOfTheExperimentUpToTheObstacle)
+{
+    // the experiment of this case (Koshizuka et al. 1995), not Martin & Moyce's (its own
+    // deviation from Martin & Moyce is 0.084-0.088 L RMS: tutorials/damBreakWithObstacle)
+    fs::path caseDir;
+    runTutorial("damBreakWithObstacle", "obstacle-validation-enhanced", "", "", "0.1", caseDir,
+                [](const fs::path& dir) { selectVariant(dir, "enhanced"); });
+    if (HasFatalFailure()) return;
+    const auto koshizuka = obstacleFrontDeviation(caseDir, "koshizuka_1995_exp_front_openmps.csv");
+    std::cout << "front up to the obstacle: Koshizuka 1995 largest deviation "
+              << koshizuka.largestRelative << " of X, RMS " << koshizuka.rms << " L over "
+              << koshizuka.points << " points\n";
+    ASSERT_GE(koshizuka.points, 3u);
+    EXPECT_LT(koshizuka.largestRelative, 0.10);
     EXPECT_EQ(fluidParticles(caseDir, latestTime(caseDir)), fluidParticles(caseDir, "0"));
 }
 
 namespace {
 
-/// Mean over 3 <= T <= 4.5 of P averaged over T = 0.1.
-scalar impactMean(const std::vector<scalar>& T, const std::vector<scalar>& P)
+/// The original MPS (number-density surface, no collision) with the least addition that runs
+/// it through the wall impact: the paper's collision model (section 4.2) at the tutorials'
+/// coefficients. Without it the original MPS diverges as the front meets the wall (Zhou case,
+/// t = 0.59 s, also at half the time step) or the obstacle (t = 0.13-0.18 s).
+void selectOriginalWithCollision(const fs::path& caseDir)
 {
-    const auto Ps = smoothed(T, P, 0.1);
-    scalar sum = 0;
-    int count = 0;
-    for (std::size_t k = 0; k < T.size(); ++k)
-        if (T[k] >= 3.0 && T[k] <= 4.5)
-        {
-            sum += Ps[k];
-            ++count;
-        }
-    return count > 0 ? sum / count : -1;
+    selectVariant(caseDir, "original");
+    const fs::path models = caseDir / "system" / "mpsModels.original";
+    std::string text = test::readText(models);
+    const std::size_t at = text.find("model", text.find("\ncollision"));
+    ASSERT_NE(at, std::string::npos) << models;
+    text.replace(at, text.find(';', at) - at,
+                 "model Wu2014; Wu2014Coeffs { alpha 0.2; beta 0.5; }");
+    std::ofstream(models) << text;
 }
 
 } // namespace
 
-TEST(ValidationDamBreak, beyondThePaperTheWallPressureLowOnTheWallIsLobovskys)
+TEST(ValidationOriginalMPS, withTheCollisionModelRunsThroughTheZhouDamBreak)
 {
-    // the tutorial's beyondPaper variant: particle shifting, the mixed PPE source, no wall
-    // repulsion (tutorials/damBreak/README.md)
     fs::path caseDir;
-    runTutorial("damBreak", "damBreak-validation-beyondPaper", "", "", "0.5", caseDir,
-                [](const fs::path& dir)
-                {
-                    const fs::path solution = dir / "system" / "mpsSolution";
-                    test::setEntry(solution, "source", "mixed");
-                    std::string text = test::readText(solution);
-                    for (const std::string block : {"shifting", "wallRepulsion"})
-                    {
-                        const std::size_t at = text.find("model", text.find("\n" + block));
-                        const std::size_t end = text.find(';', at);
-                        text.replace(at, end - at,
-                                     block == "shifting" ? "model Lind2012" : "model none");
-                    }
-                    std::ofstream(solution) << text;
-                });
+    runTutorial("damBreak", "damBreak-validation-originalCollision", "", "", "0.5", caseDir,
+                selectOriginalWithCollision);
     if (HasFatalFailure()) return;
     const std::string log = test::readText(caseDir / "log.mpsFoam");
-    ASSERT_NE(log.find("Selecting wall repulsion none"), std::string::npos);
-    ASSERT_NE(log.find("Selecting particle shifting"), std::string::npos);
-    ASSERT_NE(log.find("Selecting PPE source mixed"), std::string::npos);
-
-    // the probes at 0.006, 0.03 and 0.06 m (columns 1-3) against Lobovsky et al. 2014's sensors
-    // at the same z/H (columns 1, 2 and 4 of the file), 3 <= T <= 4.5
-    const auto probe = test::readProbes(functionObjectFile(caseDir, "probes", "p"));
-    const auto lobovsky =
-        test::readCsv(experiment("damBreak", "lobovsky_2014_H300_pressure_event5.csv"));
-    std::vector<scalar> T, TL;
-    for (std::size_t k = 0; k < probe.time.size(); ++k)
-        T.push_back(zhouT(probe.time[k]));
-    for (const auto& row : lobovsky)
-        TL.push_back(row[0]);
-    const std::pair<int, int> columns[] = {{1, 1}, {2, 2}, {3, 4}};
-    for (const auto& [simulated, measured] : columns)
-    {
-        std::vector<scalar> P, PL;
-        for (std::size_t k = 0; k < probe.time.size(); ++k)
-            P.push_back(probe.values[k][simulated] / (rho * g * zhouH));
-        for (const auto& row : lobovsky) PL.push_back(row[measured]);
-        const scalar mean = impactMean(T, P), expected = impactMean(TL, PL);
-        std::cout << "probe " << simulated << ": mean P for 3 <= T <= 4.5 " << mean
-                  << " (Lobovsky 2014: " << expected << ")\n";
-        EXPECT_NEAR(mean, expected, 0.15 * expected) << "probe " << simulated;
-    }
-    // and the plateau at P, about 0.55 in the experiment (0.53 measured here)
-    std::vector<scalar> P;
-    for (std::size_t k = 0; k < probe.time.size(); ++k)
-        P.push_back(probe.values[k][0] / (rho * g * zhouH));
-    const auto plateau = peak(T, smoothed(T, P, 0.1), 4.0, 5.0);
-    EXPECT_NEAR(plateau.first, 0.55, 0.2 * 0.55);
+    EXPECT_NE(log.find("Selecting free-surface detection numberDensity"), std::string::npos);
+    EXPECT_NE(log.find("Selecting collision model Wu2014"), std::string::npos);
+    EXPECT_EQ(latestTime(caseDir), "2");
     EXPECT_EQ(fluidParticles(caseDir, latestTime(caseDir)), fluidParticles(caseDir, "0"));
 }
 
-TEST(ValidationDamBreakWithObstacle, frontWithinFivePercentOfMartinMoyceUpToTheObstacle)
+TEST(ValidationOriginalMPS, withTheCollisionModelRunsThroughTheObstacleCase)
 {
     fs::path caseDir;
-    runTutorial("damBreakWithObstacle", "obstacle-validation", "", "0.2", "0.1", caseDir);
+    runTutorial("damBreakWithObstacle", "obstacle-validation-originalCollision", "", "", "0.1",
+                caseDir, selectOriginalWithCollision);
     if (HasFatalFailure()) return;
-
-    const auto martinMoyce =
-        obstacleFrontDeviation(caseDir, "martin_moyce_1952_n2_2_a2.25in_front.csv");
-    std::cout << "front up to the obstacle: Martin & Moyce RMS " << martinMoyce.rms
-              << " L over " << martinMoyce.points << " points\n";
-    ASSERT_GE(martinMoyce.points, 3u);
-    EXPECT_LT(martinMoyce.rms, 0.05);
+    EXPECT_EQ(latestTime(caseDir), "1");
     EXPECT_EQ(fluidParticles(caseDir, latestTime(caseDir)), fluidParticles(caseDir, "0"));
 }

@@ -27,19 +27,28 @@ struct HydrostaticRun
     test::ProbeSeries probe;
     ParticleSet initial, final;
 
-    explicit HydrostaticRun(const std::string& variant)
+    scalar endTime = 1.5;
+
+    /// The tutorial with the variant's models, coarse (L0 = 0.02 m, 1.5 s) or as shipped
+    /// (L0 = 0.01 m, 3 s).
+    explicit HydrostaticRun(const std::string& variant, bool coarse = true)
     {
-        caseDir = test::copyTutorial("hydrostatic", "hydrostatic-" + variant);
-        test::setEntry(caseDir / "constant" / "particleProperties", "L0", "0.02");
-        test::setEntry(caseDir / "system" / "controlDict", "endTime", "1.5");
-        test::setEntry(caseDir / "system" / "controlDict", "deltaT", "0.002");
-        test::setEntry(caseDir / "system" / "controlDict", "maxDeltaT", "0.002");
+        caseDir = test::copyTutorial("hydrostatic", "hydrostatic-" + variant + (coarse ? "" : "-full"));
+        if (coarse)
+        {
+            test::setEntry(caseDir / "constant" / "particleProperties", "L0", "0.02");
+            test::setEntry(caseDir / "system" / "controlDict", "endTime", "1.5");
+            test::setEntry(caseDir / "system" / "controlDict", "deltaT", "0.002");
+            test::setEntry(caseDir / "system" / "controlDict", "maxDeltaT", "0.002");
+        }
+        else
+            endTime = 3;
         test::setEntry(caseDir / "system" / "controlDict", "writeInterval", "0.5");
-        if (variant == "original")
+        if (variant != "improved")
         {
             const fs::path solution = caseDir / "system" / "mpsSolution";
             std::string text = test::readText(solution);
-            text.replace(text.find("mpsModels.improved"), 18, "mpsModels.original");
+            text.replace(text.find("mpsModels.improved"), 18, "mpsModels." + variant);
             std::ofstream(solution) << text;
         }
         createStatus = test::runApplication(caseDir, "createParticles");
@@ -85,7 +94,7 @@ void expectAtRest(const HydrostaticRun& run, scalar maxShare)
 {
     ASSERT_EQ(run.createStatus, 0) << test::readText(run.caseDir / "log.createParticles");
     ASSERT_EQ(run.solverStatus, 0) << test::readText(run.caseDir / "log.mpsFoam");
-    EXPECT_NEAR(run.probe.time.back(), 1.5, 1e-9);
+    EXPECT_NEAR(run.probe.time.back(), run.endTime, 1e-9);
     EXPECT_EQ(run.final.count(ParticleType::fluid), run.initial.count(ParticleType::fluid));
     EXPECT_EQ(run.final.count(ParticleType::inactive), 0);
     scalar vMax = 0, sum2 = 0;
@@ -117,6 +126,18 @@ TEST_F(RegressionHydrostatic, improvedMpsWithinThreePercentAndSteadier)
     const auto [meanOriginal, deviationOriginal] = original_->normalisedPressure(0.5);
     EXPECT_NEAR(mean, 1.0, 0.03);
     EXPECT_LE(deviation, deviationOriginal) << "original mean " << meanOriginal;
+}
+
+TEST(ValidationHydrostatic, enhancedHoldsRhoGhWithinOnePercentAndSteadyWithinTwo)
+{
+    // the tutorial as shipped (L0 = 0.01 m, 3 s) with the enhanced preset (issue 15)
+    const HydrostaticRun run("enhanced", false);
+    expectAtRest(run, 0.1);
+    const auto [mean, deviation] = run.normalisedPressure(0.5);
+    std::cout << "enhanced: p/(rho g h) after 0.5 s, mean " << mean << ", standard deviation "
+              << deviation << "\n";
+    EXPECT_NEAR(mean, 1.0, 0.01);
+    EXPECT_LT(deviation, 0.02);
 }
 
 namespace {

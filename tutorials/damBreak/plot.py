@@ -17,11 +17,11 @@ import mpspost  # noqa: E402
 g, H, L, tankLength, L0 = 9.81, 0.6, 1.2, 3.22, 0.01
 rho = 1000.0
 timeScale = np.sqrt(g / H)  # T = t sqrt(g/H) = t sqrt(2g/L)
-variants = [v for v in ("original", "improved", "shifting", "mixedSource", "beyondPaper")
+variants = [v for v in ("original", "improved", "enhanced", "shifting", "mixedSource", "beyondPaper")
             if os.path.isdir(v)]
-colours = {"original": "tab:red", "improved": "tab:blue", "shifting": "tab:orange",
+colours = {"original": "tab:red", "improved": "tab:blue", "enhanced": "tab:olive", "shifting": "tab:orange",
            "mixedSource": "tab:pink", "beyondPaper": "tab:brown"}
-labels = {"original": "original MPS", "improved": "improved MPS",
+labels = {"original": "original MPS", "improved": "improved MPS", "enhanced": "enhanced preset",
           "shifting": "improved MPS + particle shifting",
           "mixedSource": "improved MPS, mixed PPE source",
           "beyondPaper": "improved MPS + shifting + mixed source, no wall repulsion"}

@@ -17,9 +17,10 @@ import mpspost  # noqa: E402
 g, L, H, rho = 9.81, 0.146, 0.292, 1000.0
 obstacleX = 0.292
 timeScale = np.sqrt(2 * g / L)  # T = t sqrt(2g/L)
-variants = [v for v in ("original", "improved", "paperSpacing") if os.path.isdir(v)]
-colours = {"original": "tab:red", "improved": "tab:blue", "paperSpacing": "tab:green"}
-labels = {"original": "original MPS", "improved": "improved MPS",
+variants = [v for v in ("original", "improved", "enhanced", "paperSpacing") if os.path.isdir(v)]
+colours = {"original": "tab:red", "improved": "tab:blue", "enhanced": "tab:orange",
+           "paperSpacing": "tab:green"}
+labels = {"original": "original MPS", "improved": "improved MPS", "enhanced": "enhanced preset",
           "paperSpacing": "improved MPS, L0 = 0.01 m (the paper's)"}
 experiment = "experiment"
 

@@ -37,14 +37,16 @@ def settlingTime(t, P, band=0.05):
 
 fig, ax = plt.subplots(figsize=(8, 4.5))
 rows = []
-for case, colour in (("original", "tab:red"), ("improved", "tab:blue")):
+for case, colour in (("original", "tab:red"), ("improved", "tab:blue"), ("enhanced", "tab:olive")):
+    if not os.path.isdir(case):
+        continue
     t, P = probe(case)
     s = surface(case)
     after = t > settle
     within = np.mean(np.abs(P[after] - 1) <= 0.05)
     rows.append((case, P[after].mean(), P[after].std(), within, settlingTime(t, P),
                  s[:, 3].mean(), s[:, 2].mean()))
-    ax.plot(t, P, color=colour, lw=0.8, label=f"{case} MPS")
+    ax.plot(t, P, color=colour, lw=0.8, label="enhanced preset" if case == "enhanced" else f"{case} MPS")
 ax.axhline(1.0, color="k", lw=1.2, ls="--", label=r"theory $\rho g h$")
 ax.set_xlabel("t [s]")
 ax.set_ylabel(r"$p / \rho g h$ at the probe")
