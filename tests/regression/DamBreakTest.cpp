@@ -257,7 +257,8 @@ TEST(RegressionDamBreak, enhancedCarriesTheWallPressureTheImprovedMPSLoses)
     runTutorial("damBreak", "damBreak-coarse-enhanced", "0.02", "1.15", "0.25", caseDir,
                 [](const fs::path& dir) { selectVariant(dir, "enhanced"); });
     if (HasFatalFailure()) return;
-    const scalar mean = impactMean(zhouSignal(functionObjectFile(caseDir, "pressureSensor", "p"), 0));
+    const scalar mean =
+        impactMean(zhouSignal(functionObjectFile(caseDir, "pressureSensor", "p"), 0));
     std::cout << "enhanced, L0 = 0.02 m: mean P at the 0.16 m sensor for 3 <= T <= 4.5 " << mean
               << " (improved MPS 0.11; experiments 0.55)\n";
     EXPECT_GE(mean, 0.2);

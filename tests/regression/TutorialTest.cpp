@@ -33,7 +33,8 @@ struct HydrostaticRun
     /// (L0 = 0.01 m, 3 s).
     explicit HydrostaticRun(const std::string& variant, bool coarse = true)
     {
-        caseDir = test::copyTutorial("hydrostatic", "hydrostatic-" + variant + (coarse ? "" : "-full"));
+        caseDir =
+            test::copyTutorial("hydrostatic", "hydrostatic-" + variant + (coarse ? "" : "-full"));
         if (coarse)
         {
             test::setEntry(caseDir / "constant" / "particleProperties", "L0", "0.02");
