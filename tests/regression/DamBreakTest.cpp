@@ -324,10 +324,11 @@ scalar waterHeightDeviation(const fs::path& caseDir, std::size_t gauge, const st
     }
     scalar sum2 = 0;
     int points = 0;
+    // columns t_raw_s, h_m, t_rel_s, T, h_over_H
     for (const auto& row : test::readCsv(experiment("damBreak", file)))
     {
-        if (row[0] > 5.0) continue;
-        const scalar d = test::interpolate(T, hH, row[0]) - row[1];
+        if (row[3] > 5.0) continue;
+        const scalar d = test::interpolate(T, hH, row[3]) - row[4];
         sum2 += d * d;
         ++points;
     }

@@ -129,16 +129,30 @@ TEST_F(RegressionHydrostatic, improvedMpsWithinThreePercentAndSteadier)
     EXPECT_LE(deviation, deviationOriginal) << "original mean " << meanOriginal;
 }
 
-TEST(ValidationHydrostatic, enhancedHoldsRhoGhWithinOnePercentAndSteadyWithinTwo)
+/// The tutorial as shipped (L0 = 0.01 m, 3 s) with the enhanced preset (issue 15), run once.
+class ValidationHydrostatic : public ::testing::Test
 {
-    // the tutorial as shipped (L0 = 0.01 m, 3 s) with the enhanced preset (issue 15)
-    const HydrostaticRun run("enhanced", false);
-    expectAtRest(run, 0.1);
-    const auto [mean, deviation] = run.normalisedPressure(0.5);
+protected:
+    static void SetUpTestSuite() { enhanced_ = std::make_unique<HydrostaticRun>("enhanced", false); }
+    static void TearDownTestSuite() { enhanced_.reset(); }
+    static inline std::unique_ptr<HydrostaticRun> enhanced_;
+};
+
+TEST_F(ValidationHydrostatic, enhancedHoldsRhoGhWithinOnePercentAndSteadyWithinTwo)
+{
+    ASSERT_EQ(enhanced_->solverStatus, 0) << test::readText(enhanced_->caseDir / "log.mpsFoam");
+    const auto [mean, deviation] = enhanced_->normalisedPressure(0.5);
     std::cout << "enhanced: p/(rho g h) after 0.5 s, mean " << mean << ", standard deviation "
               << deviation << "\n";
     EXPECT_NEAR(mean, 1.0, 0.01);
     EXPECT_LT(deviation, 0.02);
+}
+
+TEST_F(ValidationHydrostatic, enhancedStaysAtRestAsTheImprovedMPSDoes)
+{
+    // the coarse improved MPS's bounds (RegressionHydrostatic): RMS speed below 5 % and the
+    // fastest particle below 10 % of sqrt(g H)
+    expectAtRest(*enhanced_, 0.1);
 }
 
 namespace {
