@@ -63,6 +63,11 @@ mps_tutorial_test(regression.damBreakWithObstacle "RegressionDamBreakWithObstacl
 mps_tutorial_test(regression.paraMPS "RegressionParaMPS.*" regression)
 mps_tutorial_test(regression.tutorialEnvironment "RegressionTutorialEnvironment.*" regression)
 mps_tutorial_test(regression.setupFunctions "RegressionSetupFunctions.*" regression)
+# The thin-sheet tests of the free-surface detectors (unit tests of testFreeSurface) are in
+# the regression set too (issue 15)
+add_test(NAME regression.thinSheets COMMAND testFreeSurface
+         --gtest_filter=ThinSheets.*:*jitteredSheetsOnlyOuterRowsFlagged*)
+set_tests_properties(regression.thinSheets PROPERTIES LABELS regression)
 mps_tutorial_test(validation.damBreak "ValidationDamBreak.*" validation)
 mps_tutorial_test(validation.damBreakWithObstacle "ValidationDamBreakWithObstacle.*" validation)
 mps_tutorial_test(validation.hydrostatic "ValidationHydrostatic.*" validation)
