@@ -73,7 +73,7 @@ void gradient(const ParticleSet& particles, const NeighbourList& list,
 
 void divergence(const ParticleSet& particles, const NeighbourList& list,
                 const std::vector<scalar>& w, const vectorField& u, scalar n0, int dimension,
-                scalarField& div)
+                scalarField& div, bool withDummies)
 {
     const std::size_t size = particles.size();
     div.resize(size);
@@ -86,7 +86,7 @@ void divergence(const ParticleSet& particles, const NeighbourList& list,
             for (std::size_t k = list.begin(i); k < list.end(i); ++k)
             {
                 const int j = list.index[k];
-                if (w[k] <= 0 || !particles.hasPressure(j)) continue;
+                if (w[k] <= 0 || !inGradient(particles, j, withDummies)) continue;
                 const Vector rij = particles.position[j] - particles.position[i];
                 const scalar r2 = list.distance[k] * list.distance[k];
                 sum += (u[j] - u[i]).dot(rij) * w[k] / r2;

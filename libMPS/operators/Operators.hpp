@@ -41,10 +41,11 @@ void gradient(const ParticleSet& particles, const NeighbourList& list,
               const std::vector<scalar>& w, const scalarField& phi, scalar n0, int dimension,
               vectorField& grad, bool withDummies = false);
 
-/// The divergence of a vector field, for every fluid and wall particle.
+/// The divergence of a vector field, for every fluid and wall particle; withDummies takes the
+/// dummy particles as neighbours too (as gradient does).
 void divergence(const ParticleSet& particles, const NeighbourList& list,
                 const std::vector<scalar>& w, const vectorField& u, scalar n0, int dimension,
-                scalarField& div);
+                scalarField& div, bool withDummies = false);
 
 /// c sum_j K_ij (phi_j - phi_i) over fluid and wall neighbours, for every fluid and wall
 /// particle: a Laplacian model given by its pair weights K (one per pair of list) and its

@@ -248,26 +248,10 @@ void WeaklyCompressibleJandaghianShakibaeinia2020::continuity(scalar h)
     solver::PhaseTimer::Scope scope(context_.timer, "continuity");
     const ParticleSet& particles = context_.particles;
     const NeighbourList& list = context_.neighbours;
-    const std::vector<scalar>& w = context_.weights.gradient;
-    const bool withDummies = context_.wallPressure.dummiesInGradient();
-    const scalar factor = context_.kernel.dimension() / context_.kernel.n0Gradient();
     const std::size_t n = particles.size();
-    divergence_.assign(n, 0.0);
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        if (!particles.hasPressure(i)) continue;
-        scalar sum = 0;
-        for (std::size_t k = list.begin(i); k < list.end(i); ++k)
-        {
-            const int j = list.index[k];
-            if (w[k] <= 0 || !operators::inGradient(particles, j, withDummies)) continue;
-            const Vector rij = particles.position[j] - particles.position[i];
-            const scalar r2 = rij.squaredNorm();
-            if (r2 > 0) sum += (particles.velocity[j] - particles.velocity[i]).dot(rij) * w[k] / r2;
-        }
-        divergence_[i] = factor * sum;
-    }
+    operators::divergence(particles, list, context_.weights.gradient, particles.velocity,
+                          context_.kernel.n0Gradient(), context_.kernel.dimension(), divergence_,
+                          context_.wallPressure.dummiesInGradient());
     const scalar rho0 = context_.properties.rho;
     const scalar diffusion = delta_ * c0_ * context_.kernel.reLaplacian();
     if (diffusion > 0)
