@@ -23,6 +23,7 @@
 #include <sstream>
 
 #include <omp.h>
+#include <unistd.h> // getpid
 
 using namespace mps;
 namespace fs = std::filesystem;
@@ -42,7 +43,9 @@ void writeFile(const fs::path& path, const std::string& text)
 ParticleSet runColumn(const std::string& name, scalar width, scalar height, scalar tankWidth,
                       int steps)
 {
-    const fs::path dir = fs::path(MPS_TEST_TMP) / "boomerAMG" / name;
+    // one directory per process: ctest runs each test in its own process, several at once
+    const fs::path dir =
+        fs::path(MPS_TEST_TMP) / "boomerAMG" / (name + "-" + std::to_string(::getpid()));
     fs::remove_all(dir);
     writeFile(dir / "constant/transportProperties", "rho 1000; nu 1e-6;\n");
     writeFile(dir / "constant/g", "value (0 -9.81 0);\n");
@@ -70,8 +73,9 @@ ParticleSet runColumn(const std::string& name, scalar width, scalar height, scal
     for (int k = 1; k <= steps; ++k) s.step(dt, k);
     omp_set_num_threads(threads);
     std::cout.rdbuf(coutBuffer);
-
-    return s.particles();
+    ParticleSet result = s.particles();
+    fs::remove_all(dir);
+    return result;
 }
 
 /// A PPE: the matrix and right-hand side of eq. (4) for an arrangement.
