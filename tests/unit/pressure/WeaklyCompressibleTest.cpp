@@ -1,7 +1,8 @@
 // The weakly compressible scheme (Jandaghian & Shakibaeinia 2020): the Tait equation of state,
 // the density diffusion (zero for a uniform and for the hydrostatic density, conservative
 // otherwise), a water column at rest that stays at rest at rho g h, the substep count, and the
-// messages of bad input.
+// messages of bad input; in 3-D the density diffusion, the initial state's equation of state
+// and the pressure gradient of one substep of a column at rest against hand sums.
 
 #include "generation/ParticleGenerator.hpp"
 #include "kernel/KoshizukaOkaWeight.hpp"
@@ -32,14 +33,17 @@ void writeFile(const fs::path& path, const std::string& text)
     std::ofstream(path) << text;
 }
 
-/// A 2-D case for L0 with system/mpsSolution = solution.
-io::Case makeCase(const std::string& name, scalar L0, const std::string& solution)
+/// A case for L0 with system/mpsSolution = solution; 2-D (gravity along -y) or 3-D (along -z).
+io::Case makeCase(const std::string& name, scalar L0, const std::string& solution,
+                  int dimension = 2)
 {
     const fs::path dir = fs::path(MPS_TEST_TMP) / "weaklyCompressible" / name;
     fs::remove_all(dir);
     writeFile(dir / "constant/transportProperties", "rho 1000; nu 1e-6;\n");
-    writeFile(dir / "constant/g", "value (0 -9.81 0);\n");
-    writeFile(dir / "constant/particleProperties", "L0 " + std::to_string(L0) + "; dimension 2;\n");
+    writeFile(dir / "constant/g",
+              dimension == 2 ? "value (0 -9.81 0);\n" : "value (0 0 -9.81);\n");
+    writeFile(dir / "constant/particleProperties", "L0 " + std::to_string(L0) + "; dimension " +
+                                                       std::to_string(dimension) + ";\n");
     writeFile(dir / "system/mpsSchemes", "");
     writeFile(dir / "system/mpsSolution", solution);
     return io::Case(dir);
@@ -53,6 +57,17 @@ ParticleSet column(scalar L0, scalar width, scalar depth)
     generator.addFluidBox("water", Vector::Zero(), Vector(width, depth, 0), Vector::Zero(), true,
                           rho0, g);
     generator.addTank("tank", Vector::Zero(), Vector(width, depth + 4 * L0, 0), true, 1, 2);
+    return generator.build();
+}
+
+/// The same in 3-D: water width x width x depth in a tank (one wall layer, two dummy layers,
+/// open top), z vertical.
+ParticleSet column3(scalar L0, scalar width, scalar depth)
+{
+    generation::ParticleGenerator generator(L0, 3);
+    generator.addFluidBox("water", Vector::Zero(), Vector(width, width, depth), Vector::Zero(),
+                          true, rho0, g);
+    generator.addTank("tank", Vector::Zero(), Vector(width, width, depth + 4 * L0), true, 1, 2);
     return generator.build();
 }
 
@@ -231,6 +246,139 @@ wallPressure { model Adami2012; }
         sumHydrostatic += rho0 * g * h;
     }
     EXPECT_NEAR(sumP / sumHydrostatic, 1, 0.05);
+}
+
+// The scheme in 3-D: the density diffusion, the equation of state of the initial state and
+// the momentum equation's pressure gradient on a column in a 3-D tank (z vertical).
+
+TEST(WeaklyCompressible3D, densityDiffusionVanishesForTheHydrostaticDensityAndConservesMass)
+{
+    constexpr scalar L0 = 0.02, c0 = 20, depth = 0.12;
+    ParticleSet p = column3(L0, 0.12, depth);
+    const kernel::Kernel kernel(std::make_unique<kernel::KoshizukaOkaWeight>(), 2.1 * L0, 2.1 * L0,
+                                2.1 * L0, L0, 3);
+    NeighbourList list;
+    CellList(3).build(p, kernel.maxRadius(), list);
+    kernel::PairWeights weights;
+    kernel.weigh(list, weights);
+    const auto laplacian =
+        operators::laplacianModels().New("KoshizukaOka1996", io::Dictionary(), kernel);
+    auto diffusion = [&](const scalarField& rho, const Vector& slope) {
+        scalarField D;
+        operators::densityDiffusion(p, list, laplacian->pairWeights(list, weights),
+                                    laplacian->coefficient(), rho, slope, D);
+        return D;
+    };
+    const std::size_t n = p.size();
+    // uniform: zero at every particle, the faces, edges and corners of the water included
+    const scalarField D0 = diffusion(scalarField(n, 1003.0), Vector::Zero());
+    for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(D0[i], 0) << i;
+    // the hydrostatic density rho0 + rho0 g.(r - r_s)/c0^2 along z: zero to round-off, the
+    // plain term not (the one-sided sums at the surface and the walls)
+    const Vector slope = rho0 / (c0 * c0) * Vector(0, 0, -g);
+    scalarField rho(n, rho0);
+    for (std::size_t i = 0; i < n; ++i)
+        rho[i] = rho0 + slope.dot(p.position[i] - Vector(0, 0, depth));
+    const scalarField D = diffusion(rho, slope), plain = diffusion(rho, Vector::Zero());
+    scalar largestPlain = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (!p.hasPressure(i)) continue;
+        EXPECT_NEAR(D[i], 0, 1e-6) << p.position[i].transpose();
+        largestPlain = std::max(largestPlain, std::abs(plain[i]));
+    }
+    EXPECT_GT(largestPlain, 1e3);
+    // a peak of 5 kg/m^3 in the middle: it loses what its neighbours gain
+    std::size_t peak = n;
+    for (std::size_t i = 0; i < n; ++i)
+        if (p.isFluid(i) && (p.position[i] - Vector(0.05, 0.05, 0.05)).norm() < 1e-9) peak = i;
+    ASSERT_LT(peak, n);
+    scalarField bump(n, rho0);
+    bump[peak] += 5;
+    const scalarField Dp = diffusion(bump, Vector::Zero());
+    EXPECT_LT(Dp[peak], 0);
+    scalar total = 0;
+    int gaining = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (i != peak && p.hasPressure(i))
+        {
+            EXPECT_GE(Dp[i], 0) << i;
+            gaining += Dp[i] > 0;
+        }
+        total += Dp[i];
+    }
+    EXPECT_EQ(gaining, 32) << "the 32 neighbours of a 3-D lattice site within 2.1 L0";
+    EXPECT_NEAR(total, 0, 1e-9 * std::abs(Dp[peak]));
+}
+
+TEST(WeaklyCompressible3D, oneSubstepOfAColumnAtRestBalancesGravityBelowTheSurface)
+{
+    // 6 x 6 x 6 particles, 0.12 m deep (L0 = 0.02 m), c0 = 20 m/s: h = 0.2 L0/c0 = 2e-4 s, so
+    // a step of 1e-4 s is one substep, whose velocity comes from the initial state alone:
+    //   Du/Dt = -1/rho_i d/n0 sum_j (p_i + p_j) r_ij/|r_ij|^2 w_ij + g
+    // With p = rho0 g (H - z) on the fluid, the walls and (Adami2012) the dummies, p is linear
+    // over every neighbourhood reaching no higher than the top layer: there the 2 p_i part
+    // sums to 0 and sum_j z_ij^2/r^2 w = n0/3, so the sum is -n0/d rho0 g z-hat (d = 3) and
+    //   a_z = g (rho0/rho_i F - 1),   F = 1,
+    // rho_i the Tait density of p_i: the initial state is at rest to O(p/(rho0 c0^2)) only
+    // (rho0/rho_i - 1 = -0.27 % at the floor; with d = 2 in place of 3, F = 2/3: a fall at
+    // g/3). The top layer (z = H - L0/2, p_i = rho0 g L0/2) has its neighbours below only (9 at
+    // one spacing down, 1 at two):
+    //   F = 3/n0 L0 sum_below |z_ij|/r^2 w + 1/2,
+    //   L0 sum_below = 1.1 + 4 (1/2)(2.1/sqrt2 - 1) + 4 (1/3)(2.1/sqrt3 - 1) + (2/4)(0.05)
+    //                = 2.3781,   F = 0.99479
+    // (away from the side walls, whose dry dummies above H carry p = 0).
+    constexpr scalar L0 = 0.02, H = 0.12, dt = 1e-4, c0 = 20;
+    omp_set_num_threads(1);
+    solver::Solver s(makeCase("columnAtRest3D", L0, wcSolution, 3), column3(L0, H, H));
+    const auto* wc = dynamic_cast<const WC*>(&s.pressureScheme());
+    ASSERT_NE(wc, nullptr);
+    EXPECT_EQ(wc->substeps(dt), 1);
+    EXPECT_EQ(wc->substeps(0.001), 5);
+    const ParticleSet& p = s.particles();
+    ASSERT_EQ(p.count(ParticleType::fluid), 216);
+    // the initial state: the Tait density of rho0 g (H - z), fluid and walls (the walls'
+    // pressure extrapolated from the fluid, eq. 27 of Adami et al.: exact for it)
+    auto hydrostatic = [&](const Vector& r) { return std::max(rho0 * g * (H - r.z()), 0.0); };
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        if (!p.hasPressure(i)) continue;
+        EXPECT_NEAR(p.pressure[i], hydrostatic(p.position[i]), 1e-9 * rho0 * g * H)
+            << p.position[i].transpose();
+        EXPECT_NEAR(wc->density()[i], WC::taitDensity(hydrostatic(p.position[i]), rho0, c0, 7),
+                    1e-9)
+            << p.position[i].transpose();
+    }
+    s.step(dt, 1);
+    const scalar n0 = 14.418575408286728; // the 3-D lattice sum, KernelTest
+    const scalar below = 1.1 + 2 * (2.1 / std::sqrt(2.0) - 1) +
+                         4.0 / 3 * (2.1 / std::sqrt(3.0) - 1) + 0.5 * 0.05;
+    const scalar topF = 3 / n0 * below + 0.5;
+    EXPECT_NEAR(topF, 0.99479, 1e-5);
+    // rho0/rho_i at the particle's initial height (it has moved by h^2 a, 1e-11 m)
+    auto densityRatio = [&](const Vector& r) {
+        return rho0 / WC::taitDensity(hydrostatic(r), rho0, c0, 7);
+    };
+    int deep = 0, top = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        if (!p.isFluid(i)) continue;
+        const Vector& r = p.position[i];
+        const Vector v = p.velocity[i];
+        scalar F = 0;
+        if (r.z() < H - 2 * L0)
+            F = 1, ++deep; // every neighbour at or below the top layer
+        else if (r.z() > H - L0 && std::abs(r.x() - H / 2) < L0 && std::abs(r.y() - H / 2) < L0)
+            F = topF, ++top;
+        else
+            continue;
+        EXPECT_NEAR(v.z(), dt * g * (densityRatio(r) * F - 1), 1e-9 * g * dt) << r.transpose();
+        EXPECT_NEAR(v.x(), 0, 1e-12 * g * dt) << r.transpose();
+        EXPECT_NEAR(v.y(), 0, 1e-12 * g * dt) << r.transpose();
+    }
+    EXPECT_EQ(deep, 4 * 36);
+    EXPECT_EQ(top, 4);
 }
 
 TEST(WeaklyCompressible, anUnknownSchemeIsAnErrorListingTheSchemes)
