@@ -75,6 +75,7 @@ mps_tutorial_test(regression.damBreakWithObstacle "RegressionDamBreakWithObstacl
 mps_tutorial_test(regression.paraMPS "RegressionParaMPS.*" regression)
 mps_tutorial_test(regression.hydrostatic3D "RegressionHydrostatic3D.*" regression)
 mps_tutorial_test(regression.restart3D "RegressionRestart3D.*" regression)
+mps_tutorial_test(regression.weaklyCompressible3D "RegressionWeaklyCompressible3D.*" regression)
 mps_tutorial_test(regression.damBreak3D "RegressionDamBreak3D.*" regression)
 mps_tutorial_test(regression.tutorialEnvironment "RegressionTutorialEnvironment.*" regression)
 mps_tutorial_test(regression.setupFunctions "RegressionSetupFunctions.*" regression)

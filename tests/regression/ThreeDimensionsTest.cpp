@@ -1,6 +1,7 @@
 // The 3-D cases (issue 17), from tutorials/damBreak3D (its models, the enhanced preset with the
 // Tsukamoto2016 detector).
-//   Regression (coarse, seconds): a 3-D tank at rest holds rho g h within 5 %; a coarse 3-D
+//   Regression (coarse, seconds): a 3-D tank at rest holds rho g h within 5 %, with the
+//   semi-implicit and with the weakly compressible scheme; a coarse 3-D
 //   dam break with the box loses no particle and its front reaches the box; a stopped and
 //   restarted 3-D run reproduces the uninterrupted one bit for bit.
 //   Validation (the tutorial's default spacing, 6 s): the issue's criteria against the
@@ -25,11 +26,11 @@ namespace {
 constexpr scalar g = 9.81, rho = 1000;
 
 /// The damBreak3D tutorial copied as name with its regions and controlDict replaced: a tank
-/// (x, y) = 0.2 x 0.2 m holding water depth m deep at L0, at rest; a probe 0.05 m above the
-/// floor at the centre; fixed steps of dt up to endTime, written every writeInterval.
+/// (x, y) = 0.2 x 0.2 m holding water depth m deep at L0, at rest; a probe probeHeight above
+/// the floor at the centre; fixed steps of dt up to endTime, written every writeInterval.
 fs::path tankAtRest(const std::string& name, const std::string& L0, scalar depth,
                     const std::string& endTime, const std::string& writeInterval,
-                    const std::string& dt)
+                    const std::string& dt, scalar probeHeight = 0.05)
 {
     const fs::path caseDir = test::copyTutorial("damBreak3D", name);
     test::setEntry(caseDir / "constant" / "particleProperties", "L0", L0);
@@ -49,7 +50,8 @@ fs::path tankAtRest(const std::string& name, const std::string& L0, scalar depth
         << "writePrecision 17;\ntimeFormat general;\ntimePrecision 6;\nadjustTimeStep no;\n"
         << "maxCo 0.2;\nmaxDeltaT " << dt << ";\n"
         << "functions\n{\n"
-        << "    probes { type probes; fields (p); probeLocations ((0.1 0.1 0.05)); }\n}\n";
+        << "    probes { type probes; fields (p); probeLocations ((0.1 0.1 " << probeHeight
+        << ")); }\n}\n";
     return caseDir;
 }
 
@@ -99,6 +101,54 @@ TEST(RegressionHydrostatic3D, aTankAtRestHoldsRhoGhWithinFivePercent)
     std::cout << "    at t = 1 s: RMS speed " << rms / waveSpeed << ", largest "
               << vMax / waveSpeed << " of sqrt(g h)\n";
     EXPECT_LT(rms, 0.05 * waveSpeed);
+}
+
+TEST(RegressionWeaklyCompressible3D, aTankAtRestHoldsRhoGhAtTheFloorWithinFivePercent)
+{
+    // pressureScheme weaklyCompressible (docs/method.md) in the 3-D tank: 8 x 8 x 8 fluid
+    // particles (L0 = 0.025 m, 0.2 m deep), c0 = 15 m/s (10 sqrt(g depth) = 14), 6 substeps
+    // of 3.3e-4 s per step of 0.002 s, 1 s; the settings of
+    // tutorials/damBreak/system/mpsSolution.weaklyCompressible otherwise. The probe on the
+    // lowest fluid layer (z = L0/2, 0.1875 m below the initial surface)
+    const scalar depth = 0.2, probeHeight = 0.0125;
+    const fs::path caseDir =
+        tankAtRest("weaklyCompressible3D", "0.025", depth, "1", "0.5", "0.002", probeHeight);
+    std::ofstream(caseDir / "system" / "mpsSolution")
+        << "FoamFile { version 2.0; format ascii; class dictionary; object mpsSolution; }\n"
+        << "pressureScheme\n{\n    model weaklyCompressible;\n"
+        << "    weaklyCompressibleCoeffs { soundSpeed 15; }\n}\n"
+        << "pressure { solver CHOLMOD; }\n"
+        << "freeSurface { model numberDensity; numberDensityCoeffs { beta 0.97; } }\n"
+        << "wallPressure { model Adami2012; }\n"
+        << "shifting { model Lind2012; Lind2012Coeffs { coefficient 0.01; maxShift 0.1; } }\n"
+        << "collision { model none; }\nwallRepulsion { model none; }\nreorderInterval 10;\n";
+    ASSERT_EQ(test::runApplication(caseDir, "createParticles"), 0);
+    ASSERT_EQ(test::runApplication(caseDir, "mpsFoam", "", "OMP_NUM_THREADS=1"), 0)
+        << test::readText(caseDir / "log.mpsFoam");
+    const std::string log = test::readText(caseDir / "log.mpsFoam");
+    EXPECT_NE(log.find("Selecting pressure scheme weaklyCompressible"), std::string::npos);
+    EXPECT_NE(log.find("in 6 substeps"), std::string::npos);
+    const auto [fluid0, inactive0] = counts(caseDir, "0");
+    const auto [fluid, inactive] = counts(caseDir, "1");
+    EXPECT_EQ(fluid0, 512);
+    EXPECT_EQ(fluid, fluid0);
+    EXPECT_EQ(inactive, 0);
+    const test::ProbeSeries probe =
+        test::readProbes(caseDir / "postProcessing" / "probes" / "0" / "p");
+    ASSERT_FALSE(probe.time.empty());
+    EXPECT_NEAR(probe.time.back(), 1.0, 1e-9);
+    const auto [mean, deviation] = probe.statistics(0, 0.5);
+    const scalar rhoGh = rho * g * (depth - probeHeight);
+    std::cout << "3-D tank at rest, weaklyCompressible: p/(rho g h) at the floor over 0.5-1 s, "
+              << "mean " << mean / rhoGh << ", standard deviation " << deviation / rhoGh << "\n";
+    EXPECT_NEAR(mean / rhoGh, 1.0, 0.05);
+    const ParticleSet last = io::readTimeDirectory(caseDir, "1");
+    scalar sum2 = 0;
+    for (std::size_t i = 0; i < last.size(); ++i)
+        if (last.isFluid(i)) sum2 += last.velocity[i].squaredNorm();
+    const scalar rms = std::sqrt(sum2 / fluid) / std::sqrt(g * depth);
+    std::cout << "    at t = 1 s: RMS speed " << rms << " of sqrt(g h)\n";
+    EXPECT_LT(rms, 0.05);
 }
 
 TEST(RegressionRestart3D, stoppedAndRestartedRunReproducesTheUninterruptedOneBitForBit)
