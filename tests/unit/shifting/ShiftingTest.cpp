@@ -1,5 +1,6 @@
 // Particle shifting: no shift on a regular lattice, a displaced particle moved back towards
-// its lattice site, surface particles and velocities left alone, the per-step limit.
+// its lattice site, surface particles and velocities left alone, the per-step limit; in 3-D
+// the lattice and a displaced particle, a vertical concentration gradient, and the top face.
 
 #include "../TestLattice.hpp"
 #include "kernel/KoshizukaOkaWeight.hpp"
@@ -138,4 +139,76 @@ TEST(ParticleShifting3D, latticeInteriorStaysAndADisplacedParticleMovesBack)
     const auto moved = shift3(q);
     EXPECT_LT((q.position[middle] - site).norm(), before);
     EXPECT_LT(moved[middle].z(), 0) << "back down towards its site";
+}
+
+namespace {
+
+const kernel::Kernel& kernel3()
+{
+    static const kernel::Kernel k(std::make_unique<kernel::KoshizukaOkaWeight>(), 2.1 * L0,
+                                  2.1 * L0, 2.1 * L0, L0, 3);
+    return k;
+}
+
+/// Shift every fluid particle of a 3-D arrangement once; returns the shifts.
+vectorField shiftOnce3(ParticleSet& p)
+{
+    NeighbourList list;
+    CellList(3).build(p, 2.1 * L0, list);
+    kernel::PairWeights w;
+    kernel3().weigh(list, w);
+    shifting::ShiftingLind2012 shifting(0.1, 0.1, L0);
+    shifting.shift(p, list, w.gradient, kernel3());
+    return shifting.lastShift();
+}
+
+} // namespace
+
+TEST(ParticleShifting3D, aVerticalConcentrationGradientShiftsUpTowardsTheSparserLayers)
+{
+    // a 9 x 9 x 9 lattice whose layer spacing grows upwards, 1 % per layer: z_k = L0 (k +
+    // 0.005 k^2). Inside, each particle's neighbours above are farther than those below, the
+    // concentration falls upwards, and the shift is up, with no horizontal part (the layers
+    // are symmetric in x and y)
+    const int m = 9;
+    ParticleSet p = test::lattice3(m, m, m, L0);
+    for (auto& r : p.position)
+    {
+        const scalar k = r.z() / L0;
+        r.z() = L0 * (k + 0.005 * k * k);
+    }
+    const auto shift = shiftOnce3(p);
+    int inside = 0;
+    for (int k = 0; k < m * m * m; ++k)
+        if (test::interior3(k, m, m, m, 3))
+        {
+            ++inside;
+            EXPECT_GT(shift[k].z(), 1e-4 * L0) << k;
+            EXPECT_LT(shift[k].head<2>().norm(), 1e-12 * L0) << k;
+        }
+    EXPECT_EQ(inside, 27);
+}
+
+TEST(ParticleShifting3D, surfaceLeftAloneAndBelowItOnlyAlongTheSurface)
+{
+    // the top face of a 9 x 9 x 9 block flagged as free surface: its particles are not moved;
+    // a particle of the layer below, displaced along the surface by (0.2, 0.1, 0) L0, is moved
+    // back along it and not towards the surface
+    const int m = 9;
+    ParticleSet p = test::lattice3(m, m, m, L0);
+    for (int k = 0; k < m * m * m; ++k) p.freeSurface[k] = k / (m * m) == m - 1;
+    const int belowTop = ((m - 2) * m + 4) * m + 4;
+    const Vector site = p.position[belowTop], displacement(0.2 * L0, 0.1 * L0, 0);
+    p.position[belowTop] += displacement;
+    const ParticleSet before = p;
+    const auto shift = shiftOnce3(p);
+    for (int k = 0; k < m * m * m; ++k)
+        if (p.freeSurface[k])
+        {
+            EXPECT_EQ(p.position[k], before.position[k]) << k;
+        }
+    EXPECT_LT(shift[belowTop].dot(displacement), 0) << "back towards its site";
+    EXPECT_LT((p.position[belowTop] - site).norm(), displacement.norm());
+    EXPECT_LE(shift[belowTop].z(), 0) << "towards the surface";
+    EXPECT_LT(std::abs(shift[belowTop].z()), 0.1 * shift[belowTop].head<2>().norm());
 }
