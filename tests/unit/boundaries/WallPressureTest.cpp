@@ -1,5 +1,5 @@
 // The dummy-particle pressure of Adami et al. 2012 (eq. 27) in a hydrostatic column at rest,
-// and the pressure gradient next to the floor with and without the dummies.
+// and the pressure gradient next to the floor with and without the dummies; both in 3-D.
 
 #include "boundaries/WallPressureAdami2012.hpp"
 #include "generation/ParticleGenerator.hpp"
@@ -166,13 +166,70 @@ TEST(WallPressureAdami2012, threeDimensionsDummiesUnderAColumnAtRestCarryRhoGDep
     kernel::PairWeights w;
     k3.weigh(list, w);
     boundaries::WallPressureAdami2012(rho, gravity3).assign(p, list, w.gradient);
-    int wet = 0;
+    int wet = 0, unreached = 0;
     for (std::size_t i = 0; i < p.size(); ++i)
     {
-        if (p.type[i] != ParticleType::dummy || p.pressure[i] == 0) continue;
+        if (p.type[i] != ParticleType::dummy) continue;
+        const Vector& r = p.position[i];
+        bool reached = false; // a fluid or wall particle within the gradient's radius
+        for (std::size_t j = 0; j < p.size() && !reached; ++j)
+            reached = p.hasPressure(j) && (p.position[j] - r).norm() < k3.reGradient();
+        if (!reached)
+        {
+            // beyond every source's reach: the three outer sites of each vertical edge at its
+            // 16 levels (192, the 2-D corners' 3 at every height) and the outer rims of the two
+            // lower floor layers (60 and 112)
+            ++unreached;
+            EXPECT_EQ(p.pressure[i], 0.0) << r.transpose();
+            continue;
+        }
         ++wet;
-        EXPECT_NEAR(p.pressure[i] / atRest(p.position[i]), 1.0, 1e-9)
-            << p.position[i].transpose();
+        EXPECT_NEAR(p.pressure[i] / atRest(r), 1.0, 1e-9) << r.transpose();
     }
-    EXPECT_GT(wet, p.count(ParticleType::dummy) / 2);
+    EXPECT_EQ(wet + unreached, p.count(ParticleType::dummy));
+    EXPECT_EQ(unreached, 364);
+}
+
+TEST(WallPressureAdami2012, threeDimensionsGradientNextToTheFloorIsRhoGWithTheDummies)
+{
+    // the 3-D column of the test above, fluid and wall particles at rho g (h - z): on the
+    // lowest fluid layer (z = L0/2) away from the side walls the pressure gradient (eq. 9,
+    // d = 3) with Adami's dummies is -rho g z-hat exactly. Without them the one neighbour
+    // within re two spacings below, a dummy, is missing: with phihat the pressure 2 L0 above,
+    // its term is d/n0 (4 rho g L0)(2 L0)/(2 L0)^2 w(2 L0) = 3/n0 0.1 rho g, so the gradient is
+    // 0.3/n0 = 2.08 % short of rho g (2-D: 0.2/n0 = 3.06 %)
+    const scalar h = 0.15, side = 0.1;
+    const Vector gravity3(0, 0, -g);
+    generation::ParticleGenerator generator(L0, 3);
+    generator.addFluidBox("water", Vector::Zero(), Vector(side, side, h), Vector::Zero(), true,
+                          rho, g);
+    generator.addTank("tank", Vector::Zero(), Vector(side, side, h), true, 1, 2);
+    ParticleSet p = generator.build();
+    for (std::size_t i = 0; i < p.size(); ++i)
+        p.pressure[i] = p.hasPressure(i) ? rho * g * (h - p.position[i].z()) : 0;
+    const kernel::Kernel k3(std::make_unique<kernel::KoshizukaOkaWeight>(), 2.1 * L0, 2.1 * L0,
+                            2.1 * L0, L0, 3);
+    NeighbourList list;
+    CellList(3).build(p, k3.maxRadius(), list);
+    kernel::PairWeights w;
+    k3.weigh(list, w);
+    vectorField without, with;
+    operators::gradient(p, list, w.gradient, p.pressure, k3.n0Gradient(), 3, without, false);
+    boundaries::WallPressureAdami2012(rho, gravity3).assign(p, list, w.gradient);
+    operators::gradient(p, list, w.gradient, p.pressure, k3.n0Gradient(), 3, with, true);
+    const scalar deficit = 3 * 4.0 * 2 / 4 * (2.1 / 2.0 - 1.0) / k3.n0Gradient();
+    EXPECT_NEAR(deficit, 0.0208, 1e-4);
+    int layer = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        const Vector& r = p.position[i];
+        if (!p.isFluid(i) || r.z() > L0 || r.x() < 2 * L0 || r.x() > side - 2 * L0 ||
+            r.y() < 2 * L0 || r.y() > side - 2 * L0)
+            continue;
+        ++layer;
+        EXPECT_NEAR(with[i].z() / (-rho * g), 1.0, 1e-9) << r.transpose();
+        EXPECT_NEAR(with[i].head<2>().norm() / (rho * g), 0.0, 1e-9) << r.transpose();
+        EXPECT_NEAR(without[i].z() / (-rho * g), 1.0 - deficit, 1e-9) << r.transpose();
+    }
+    EXPECT_EQ(layer, 36);
 }
