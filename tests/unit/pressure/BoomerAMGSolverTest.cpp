@@ -1,8 +1,10 @@
-// The BoomerAMG pressure solver: agrees with CHOLMOD on the PPE of a water column at rest and
-// of a dam-break snapshot (surface rows, a pinned block); stops on |b - A x|/|b| as PCG does;
-// reports non-convergence as PCG does; keeps its hierarchy for setupInterval solves of one
-// size; reads BoomerAMGCoeffs strictly; starts MPI only when constructed.
+// The BoomerAMG pressure solver: agrees with CHOLMOD on the PPE of a water column at rest, of
+// a dam-break snapshot (surface rows, a pinned block) and of a squeezed 3-D block; stops on
+// |b - A x|/|b| as PCG does; reports non-convergence as PCG does; keeps its hierarchy for
+// setupInterval solves of one size; reads BoomerAMGCoeffs strictly; starts MPI only when
+// constructed.
 
+#include "../TestLattice.hpp"
 #include "PressureSystem.hpp"
 #include "core/Error.hpp"
 #include "generation/ParticleGenerator.hpp"
@@ -196,6 +198,22 @@ TEST(BoomerAMGSolver, agreesWithCholmodOnADamBreakWithSurfaceRowsAndAPinnedBlock
     EXPECT_GE(e.pinnedBlocks, 1);
     EXPECT_GT(e.surfaceParticles, 30);
     ASSERT_GT(e.A.rows(), 500);
+    expectAgreementWithCholmod(e);
+}
+
+TEST(BoomerAMGSolver, agreesWithCholmodOnA3DPPE)
+{
+    // eq. (4) on a 9 x 9 x 9 block squeezed by 2 % and jittered by 0.02 L0 (the 3-D kernel,
+    // the number-density surface): a 3-D stencil of up to 32 neighbours per row
+    test::PressureSystem s(test::lattice3(9, 9, 9, 0.98 * L0, 0.02, 3), L0, 3);
+    pressure::CholmodSolver unused;
+    pressure::NumberDensitySource source(0.2, rho, s.kernel.n0());
+    pressure::PressureEquation ppe(s.kernel, false, unused, source);
+    ppe.assemble(s.particles, s.list, s.weights, dt);
+    PPE e{ppe.matrix(), ppe.source(), 0, 0};
+    ASSERT_GT(e.A.rows(), 200);
+    EXPECT_GT(e.A.nonZeros(), 20 * e.A.rows());
+    EXPECT_GT(e.b.norm(), 0);
     expectAgreementWithCholmod(e);
 }
 

@@ -1,5 +1,6 @@
 // The PPE matrix: symmetric, expected diagonal, Dirichlet rows dropped, floating blocks
-// pinned; PCG and CHOLMOD agree on one system.
+// pinned; PCG and CHOLMOD agree on one system. In 3-D: the matrix, both PCG preconditioners
+// against CHOLMOD, eq. 4's and the mixed source against the lattice sums.
 
 #include "../TestLattice.hpp"
 #include "PressureSystem.hpp"
@@ -14,6 +15,8 @@
 #include "pressure/PressureEquation.hpp"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 using namespace mps;
 
@@ -200,6 +203,7 @@ TEST(PressureEquation3D, matrixSymmetricWithTheExpectedDiagonalAndTheSolversAgre
     System s(test::lattice3(9, 9, 9, 0.98 * L0, 0.02, 3), L0, 3);
     pressure::CholmodSolver cholmod;
     pressure::DiagonalPCGSolver dpcg(1e-13, 2000);
+    pressure::DICPCGSolver dic(1e-13, 2000);
     pressure::NumberDensitySource source(1.0, rho, s.kernel.n0());
     pressure::PressureEquation ppe(s.kernel, false, cholmod, source);
     ppe.solve(s.particles, s.list, s.weights, dt);
@@ -218,10 +222,52 @@ TEST(PressureEquation3D, matrixSymmetricWithTheExpectedDiagonalAndTheSolversAgre
         EXPECT_NEAR(A.coeff(r, r), diagonal, 1e-9 * diagonal);
     }
     const pressure::VectorX b = ppe.source();
-    pressure::VectorX x1 = pressure::VectorX::Zero(b.size()), x2 = x1;
+    pressure::VectorX x1 = pressure::VectorX::Zero(b.size()), x2 = x1, x3 = x1;
     EXPECT_LT(cholmod.solve(A, b, x1).finalResidual, 1e-12);
     EXPECT_TRUE(dpcg.solve(A, b, x2).converged);
     EXPECT_LT((x2 - x1).norm() / x1.norm(), 1e-8);
+    EXPECT_TRUE(dic.solve(A, b, x3).converged);
+    EXPECT_LT((x3 - x1).norm() / x1.norm(), 1e-8);
+}
+
+TEST(PressureEquation3D, numberDensityAndMixedSourcesAgainstTheLatticeSums)
+{
+    // a 9 x 9 x 9 lattice at 0.98 L0 (not jittered), contracting at rate c: inside (3 sites
+    // from every face) the 32 neighbours within 2.1 L0 give n* = S - 32, S = 2.1/0.98 (6 +
+    // 12/sqrt2 + 8/sqrt3 + 3) = 47.3659, so (n* - n0)/n0 = 0.06570 (n0 = 14.4186). Eq. 4:
+    // b = gamma rho/dt^2 0.0657. The mixed source adds -rho/dt <div v*>, with eq. 9's
+    // divergence d/n0 sum_j (u_ij . r_ij)/r^2 w = -3c sum_j w/n0 = -3c n*/n0: 6.57 % above the
+    // exact -3c, as the lattice is denser than the n0 the operator divides by
+    const int n = 9;
+    System s(test::lattice3(n, n, n, 0.98 * L0), L0, 3);
+    const scalar c = 0.5, gamma = 0.05;
+    const Vector centre(0.04, 0.04, 0.04);
+    for (std::size_t i = 0; i < s.particles.size(); ++i)
+        s.particles.velocity[i] = -c * (s.particles.position[i] - centre);
+    const scalar S = 2.1 / 0.98 * (6 + 12 / std::sqrt(2.0) + 8 / std::sqrt(3.0) + 3);
+    const scalar eps = (S - 32 - s.kernel.n0()) / s.kernel.n0();
+    EXPECT_NEAR(eps, 0.06570, 1e-5);
+    pressure::CholmodSolver cholmod;
+    pressure::NumberDensitySource densitySource(gamma, rho, s.kernel.n0());
+    pressure::MixedSourceTanakaMasunaga2010 mixedSource(gamma, rho, s.kernel);
+    pressure::PressureEquation density(s.kernel, false, cholmod, densitySource);
+    pressure::PressureEquation mixed(s.kernel, false, cholmod, mixedSource);
+    density.assemble(s.particles, s.list, s.weights, dt);
+    mixed.assemble(s.particles, s.list, s.weights, dt);
+    const auto& rows = density.particleOfRow();
+    ASSERT_EQ(rows, mixed.particleOfRow());
+    const scalar densityPart = gamma * rho / (dt * dt) * eps, divergencePart = 3 * rho * c / dt * (1 + eps);
+    int interiorRows = 0;
+    for (std::size_t r = 0; r < rows.size(); ++r)
+        if (test::interior3(rows[r], n, n, n, 3))
+        {
+            ++interiorRows;
+            EXPECT_NEAR(density.source()[r], densityPart, 1e-9 * densityPart) << rows[r];
+            EXPECT_NEAR(mixed.source()[r], densityPart + divergencePart,
+                        1e-9 * (densityPart + divergencePart))
+                << rows[r];
+        }
+    EXPECT_EQ(interiorRows, 27);
 }
 
 TEST(PressureEquation3D, mixedSourceAddsTheVelocityDivergence)
