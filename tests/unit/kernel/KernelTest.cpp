@@ -89,6 +89,25 @@ TEST(LatticeReference, threeDimensionalHandSum)
     EXPECT_EQ(ref.neighbours, 6 + 12 + 8 + 6);
 }
 
+TEST(LatticeReference, threeDimensionalHandSumKoshizukaOka)
+{
+    // the 3-D reference values of the default weight, re = 2.1 L0: 6 at L0, 12 at sqrt2 L0,
+    // 8 at sqrt3 L0, 6 at 2 L0
+    const scalar L0 = 0.01, re = 2.1 * L0;
+    KoshizukaOkaWeight w;
+    const scalar w1 = 2.1 - 1, w2 = 2.1 / std::sqrt(2.0) - 1, w3 = 2.1 / std::sqrt(3.0) - 1,
+                 w4 = 2.1 / 2 - 1;
+    const scalar n0 = 6 * w1 + 12 * w2 + 8 * w3 + 6 * w4;
+    const scalar lambda =
+        (6 * w1 + 12 * w2 * 2 + 8 * w3 * 3 + 6 * w4 * 4) * L0 * L0 / n0;
+    const LatticeReference ref = latticeReference(w, re, L0, 3);
+    EXPECT_NEAR(ref.n0, n0, 1e-12);
+    EXPECT_NEAR(ref.lambda, lambda, 1e-18);
+    EXPECT_NEAR(ref.n0, 14.4186, 1e-4);
+    EXPECT_NEAR(ref.lambda / (L0 * L0), 1.7017, 1e-4);
+    EXPECT_EQ(ref.neighbours, 32);
+}
+
 TEST(Kernel, referencesPerRadius)
 {
     const Kernel k(std::make_unique<KoshizukaOkaWeight>(), 2.1, 3.1, 4.0, 1.0, 2);
