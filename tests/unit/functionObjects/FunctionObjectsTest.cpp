@@ -1,5 +1,6 @@
-// Function-object definitions: probe averaging and the surge-front position; selection of
-// every registered type by name, and the errors for unknown ones.
+// Function-object definitions: probe averaging and the surge-front position (both also in
+// 3-D), water heights, the free-surface statistics' columns in 3-D; selection of every
+// registered type by name, and the errors for unknown ones.
 
 #include "../TestLattice.hpp"
 #include "core/Error.hpp"
@@ -8,6 +9,7 @@
 #include "functionObjects/WaterHeight.hpp"
 #include "kernel/KernelSetup.hpp"
 
+#include <Eigen/LU>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -30,6 +32,40 @@ TEST(Probes, weightedMeanOfFluidAndWallParticlesOnly)
     EXPECT_NEAR(pressure, (0.75 * 100 + 0.25 * 300) / 1.0, 1e-9);
     EXPECT_EQ(velocity, Vector::Zero());
     EXPECT_EQ(functionObjects::Probes::sample(p, Vector(2, 2, 0), 0.01).first, 0.0); // dry
+}
+
+TEST(Probes, threeDimensionsALinearFieldAtACellCentreOfALattice)
+{
+    // p = 100 + G.r and U = A r on a 6 x 6 x 6 lattice (L0 = 0.01): at the centre of a cell
+    // the neighbours within R = 2.1 L0 lie symmetrically about the probe, so the weighted
+    // means are the fields' values there; a dummy particle with another pressure is left out
+    // (A is invertible: det = 23)
+    ParticleSet p = test::lattice3(6, 6, 6, 0.01);
+    const Vector G(1000, -2000, 3000);
+    Eigen::Matrix3d A;
+    A << 1, 2, 0, //
+        0, -1, 3, //
+        4, 0, 1;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        p.pressure[i] = 100 + G.dot(p.position[i]);
+        p.velocity[i] = A * p.position[i];
+    }
+    const Vector x(0.025, 0.025, 0.025);
+    p.add(x + Vector(0.001, 0, 0), ParticleType::dummy, 999);
+    p.pressure.back() = 1e6;
+    const auto [pressure, velocity] = functionObjects::Probes::sample(p, x, 0.021);
+    EXPECT_NEAR(pressure, 100 + G.dot(x), 1e-9 * (100 + G.dot(x)));
+    EXPECT_NEAR((velocity - A * x).norm(), 0, 1e-12);
+    // off the centre along z only, the neighbourhood is still symmetric in x and y: the mean
+    // of x and y is exact there, that of z is not (the sphere cuts the layers unevenly)
+    const Vector y(0.025, 0.025, 0.022);
+    const Vector meanPosition = functionObjects::Probes::sample(p, y, 0.021).second;
+    const Eigen::Matrix3d Ainverse = A.inverse();
+    const Vector mean = Ainverse * meanPosition; // U = A r: A^-1 <U> = <r>
+    EXPECT_NEAR(mean.x(), y.x(), 1e-12);
+    EXPECT_NEAR(mean.y(), y.y(), 1e-12);
+    EXPECT_GT(std::abs(mean.z() - y.z()), 1e-5);
 }
 
 TEST(SurgeFront, largestXNearTheFloorIgnoringSprayAndHighParticles)
@@ -99,12 +135,12 @@ struct FunctionObjectCase
     kernel::Kernel kernel;
     functionObjects::RunInfo run{caseDir, time, kernel};
 
-    FunctionObjectCase(const std::string& name, const std::string& functions)
+    FunctionObjectCase(const std::string& name, const std::string& functions, int dimension = 2)
         : caseDir(write(name, functions)), controlDict(caseDir.readDict("system/controlDict")),
           time(caseDir, {0, "0"}),
           kernel(kernel::readKernel(io::Dictionary::parse("kernel koshizukaOka;", "mpsSchemes",
                                                           "system/mpsSchemes"),
-                                    0.01, 2))
+                                    0.01, dimension))
     {
     }
 
@@ -182,6 +218,40 @@ TEST(FunctionObjectSelection, everyRegisteredTypeIsSelectedByNameAndWritesARow)
     }
     EXPECT_EQ(functionObjects::FunctionObjectList(c.controlDict, c.run).size(),
               minimalEntries.size());
+}
+
+TEST(FreeSurfaceStatistics, threeDimensionsSurfaceHeightPerColumnInXAndY)
+{
+    // a block 6 x 6 x 10 at L0 = 0.01 (top layer at z = 0.09) and a column 5 particles higher
+    // at (0.0, 0.0); flagged: the top layer (36) and the high column's top; at (0.03, 0.03) a
+    // particle 2 layers below the top (within depth 3 L0: surface) and one 5 layers below
+    // (misflagged); at (0.0, 0.03) one 2 layers below the top: its height is that of the
+    // columns within one cell in x and in y, the block's, not the high column's 3 cells away
+    // in y (which would make it 7 L0 deep, as in 2-D where y is no column index). Misflagged:
+    // the deep one and the 4 top-layer particles within a cell of the high column, under it
+    FunctionObjectCase c("statistics3D", "    stats { type freeSurfaceStatistics; }\n", 3);
+    ParticleSet p = test::lattice3(6, 6, 10, 0.01);
+    const std::size_t block = p.size();
+    for (int k = 10; k < 15; ++k) p.add(Vector(0, 0, k * 0.01), ParticleType::fluid, 0);
+    auto at = [&](const Vector& r) {
+        for (std::size_t i = 0; i < block; ++i)
+            if ((p.position[i] - r).norm() < 1e-9) return i;
+        ADD_FAILURE() << "no particle at " << r.transpose();
+        return std::size_t(0);
+    };
+    for (std::size_t i = 0; i < block; ++i) p.freeSurface[i] = p.position[i].z() > 0.085;
+    p.freeSurface[at(Vector(0.03, 0.03, 0.07))] = 1;
+    p.freeSurface[at(Vector(0.03, 0.03, 0.04))] = 1;
+    p.freeSurface[at(Vector(0.0, 0.03, 0.07))] = 1;
+    p.freeSurface.back() = 1; // the high column's top
+    p.add(Vector(0.03, 0.03, 0.5), ParticleType::wall, 0); // not fluid: not counted
+    const auto stats = functionObjects::functionObjects().select(
+        c.controlDict.subDict("functions").subDict("stats"), "type", "stats", c.run);
+    stats->write(p);
+    std::ifstream in(c.caseDir.path("postProcessing/stats/0/freeSurfaceStatistics.dat"));
+    std::string line, last;
+    while (std::getline(in, line)) last = line;
+    EXPECT_EQ(last, "0 365 40 5");
 }
 
 TEST(FunctionObjectSelection, unknownTypeIsAnErrorListingTheTypes)
