@@ -1,5 +1,6 @@
 // The collision model of Wu et al. 2014 (eq. 17): momentum, restitution, walls; dynamic
-// stabilisation (Tsuruta et al. 2013): approach stopped exactly, momentum, range, walls.
+// stabilisation (Tsuruta et al. 2013): approach stopped exactly, momentum, range, walls. In 3-D:
+// momentum of a random cloud with either model, a pair off every axis, a wall off every axis.
 
 #include "collision/CollisionTsuruta2013.hpp"
 #include "collision/CollisionWu2014.hpp"
@@ -256,4 +257,40 @@ TEST(Collisions3D, anApproachingPairOutOfPlaneReversesAlongItsLineOfCentres)
     collision::CollisionWu2014(0.2, 0.99, L0).collide(p, list, dt);
     EXPECT_NEAR((p.velocity[0] - p.velocity[1]).dot(n), -0.2 * approach, 1e-14);
     EXPECT_NEAR((p.velocity[0] + p.velocity[1] - before).norm(), 0, 1e-15);
+}
+
+TEST(Collisions3D, atAWallOnlyTheNormalVelocityChangesWithEitherModel)
+{
+    // a fluid particle 0.7 L0 from a wall particle along an off-axis line of centres n (wall to
+    // fluid), approaching it: Wu2014 reverses the normal velocity with restitution 0.2,
+    //   v' = v - (1 + 0.2)(v.n) n,
+    // Tsuruta2013 removes it, v' = v - (v.n) n; the tangential part (both components) is kept,
+    // the wall does not move, and r* moves by dt (v' - v)
+    const Vector n = Vector(0.3, -0.5, 0.81).normalized();
+    const Vector wall(0.05, 0.05, 0.05), v(0.3, 0.2, -1.5);
+    ASSERT_LT(v.dot(n), 0) << "approaching";
+    for (const bool tsuruta : {false, true})
+    {
+        ParticleSet p;
+        p.add(wall, ParticleType::wall, 0);
+        p.add(wall + 0.7 * L0 * n, ParticleType::fluid, 1);
+        p.velocity[1] = v;
+        NeighbourList list;
+        CellList(3).build(p, 2.1 * L0, list);
+        if (tsuruta)
+            collision::CollisionTsuruta2013(alphaDS, L0).collide(p, list, dt);
+        else
+            collision::CollisionWu2014(0.2, 0.99, L0).collide(p, list, dt);
+        const Vector expected = v - (tsuruta ? 1.0 : 1.2) * v.dot(n) * n;
+        const char* model = tsuruta ? "Tsuruta2013" : "Wu2014";
+        EXPECT_NEAR((p.velocity[1] - expected).norm(), 0, 1e-14) << model;
+        EXPECT_NEAR((p.velocity[1] - p.velocity[1].dot(n) * n - (v - v.dot(n) * n)).norm(), 0,
+                    1e-14)
+            << model << ": tangential part";
+        EXPECT_NEAR((p.position[1] - (wall + 0.7 * L0 * n + dt * (expected - v))).norm(), 0,
+                    1e-15)
+            << model;
+        EXPECT_EQ(p.velocity[0], Vector::Zero()) << model;
+        EXPECT_EQ(p.position[0], wall) << model;
+    }
 }
