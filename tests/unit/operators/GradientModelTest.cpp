@@ -1,6 +1,7 @@
 // Gradient models against a linear field on a jittered lattice, next to a wall and at a free
 // surface: the corrected gradient (KhayyerGotoh2011) returns the slope to round-off where eq. (9)
-// (KoshizukaOka1996) does not; the corrective matrix's conditioning and the fall-back to eq. (9).
+// (KoshizukaOka1996) does not; the corrective matrix's conditioning and the fall-back to eq. (9);
+// in 3-D inside a lattice and on the faces, edges and corners of a block.
 
 #include "OperatorCases.hpp"
 #include "io/Dictionary.hpp"
@@ -227,4 +228,59 @@ TEST(GradientModels3D, eq9ExactOnARegularLatticeTheCorrectedModelAlsoOnAJittered
               << eC.max << " / " << eC.rms << std::endl;
     EXPECT_LT(eC.max, 1e-10);
     EXPECT_GT(e9.max, 0.01);
+}
+
+TEST(GradientModels3D, correctedExactOnTheFacesEdgesAndCornersOfAJitteredBlock)
+{
+    // the rim (two layers) of a 9 x 9 x 9 block, its one-sided faces (a free surface and a wall
+    // alike), edges and corners: the corrected gradient of a linear field is its slope to
+    // round-off wherever the moment matrix A = d/n0 sum_j w r (x) r/r^2 has its smallest
+    // eigenvalue above minEigenvalue 0.2, and eq. 9 is far off. The corner is the worst
+    // conditioned: on the regular lattice its 10 neighbours (3 at L0, 3 at sqrt2 L0, 1 at sqrt3
+    // L0, 3 at 2 L0) give A = 3/n0 [(a - b) I + b 1 1^T], a = 1.1 + w2 + w3/3 + w4, b = w2/2 +
+    // w3/3, whose smallest eigenvalue is 3/n0 (a - b) = 3/n0 (1.1 + w2/2 + w4) = 0.2897; jittered
+    // by 0.1 L0 a corner may drop below 0.2 and fall back to eq. 9 (one of the 8 here, 0.188)
+    const Vector slope3(3.0, -2.0, 1.5);
+    const int n = 9;
+    auto sides = [&](int k) {
+        const int i = k % n, j = (k / n) % n, l = k / (n * n);
+        return (i == 0 || i == n - 1) + (j == 0 || j == n - 1) + (l == 0 || l == n - 1);
+    };
+    const scalar w2 = 2.1 / std::sqrt(2.0) - 1, w4 = 2.1 / 2 - 1;
+    for (const scalar jitter : {0.0, 0.1})
+    {
+        test::OperatorCase c = test::jitteredBlock3(jitter);
+        scalarField phi(c.particles.size());
+        for (std::size_t i = 0; i < phi.size(); ++i)
+            phi[i] = 7 + slope3.dot(c.particles.position[i]);
+        operators::GradientKhayyerGotoh2011 corrected(c.kernel, false, 0.2);
+        const BothGradients g = bothGradients(c, corrected, phi);
+        int rim = 0, fellBack = 0;
+        scalar worstEq9 = 0;
+        for (int k = 0; k < n * n * n; ++k)
+        {
+            if (test::interior3(k, n, n, n, 2)) continue;
+            ++rim;
+            worstEq9 = std::max(worstEq9, (g.eq9[k] - slope3).norm() / slope3.norm());
+            const scalar eigenvalue = corrected.lastMinEigenvalue()[k];
+            if (jitter == 0 && sides(k) == 3)
+            {
+                EXPECT_NEAR(eigenvalue, 3 / c.kernel.n0Gradient() * (1.1 + w2 / 2 + w4), 1e-12);
+            }
+            if (eigenvalue < 0.2)
+            {
+                ++fellBack;
+                EXPECT_EQ(sides(k), 3) << k << ": only a corner falls back";
+                continue;
+            }
+            EXPECT_LT((g.corrected[k] - slope3).norm() / slope3.norm(), 1e-10) << k;
+        }
+        EXPECT_EQ(rim, 729 - 125);
+        EXPECT_LE(fellBack, jitter == 0 ? 0 : 1);
+        EXPECT_GT(worstEq9, 0.1);
+        std::cout << "[ numbers  ] 3-D block rim, jitter " << jitter << " L0: " << rim - fellBack
+                  << " of " << rim << " corrected exactly (" << fellBack
+                  << " corner fell back), eq. 9's largest relative error " << worstEq9
+                  << std::endl;
+    }
 }
