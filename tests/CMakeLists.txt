@@ -45,6 +45,16 @@ add_test(NAME unit.parallel.particleExchange
                  $<TARGET_FILE:testParticleExchange>)
 set_tests_properties(unit.parallel.particleExchange PROPERTIES LABELS unit SKIP_RETURN_CODE 77
                      TIMEOUT 120)
+# The function objects' reductions on two ranks against the serial rows, the same way
+add_executable(testFunctionObjectsTwoRanks unit/functionObjects/FunctionObjectsTwoRanksTest.cpp)
+target_link_libraries(testFunctionObjectsTwoRanks PRIVATE MPS GTest::gtest)
+target_compile_definitions(testFunctionObjectsTwoRanks PRIVATE
+                           MPS_TEST_TMP="${CMAKE_BINARY_DIR}/testTmp")
+add_test(NAME unit.functionObjects.twoRanks
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/parallel/runMPI.sh 2
+                 $<TARGET_FILE:testFunctionObjectsTwoRanks>)
+set_tests_properties(unit.functionObjects.twoRanks PROPERTIES LABELS unit SKIP_RETURN_CODE 77
+                     TIMEOUT 120)
 
 # Regression tests: coarse tutorial runs (seconds each), labelled "regression"; the same
 # cases at full resolution are labelled "validation".

@@ -5,6 +5,7 @@
 // heights along y in 2-D, z in 3-D).
 // Output: postProcessing/<name>/<startTime>/freeSurfaceStatistics.dat
 // (columns: time, fluid, surface, misflagged).
+// Decomposed: the column tops are the largest of the ranks', the counts summed over the ranks.
 
 #include "functionObjects/FunctionObject.hpp"
 

@@ -4,11 +4,20 @@
 // model by `type` from the table functionObjects(): probes (Probes.hpp), pressureSensor
 // (PressureSensor.hpp), surgeFront (SurgeFront.hpp), waterHeight (WaterHeight.hpp),
 // freeSurfaceStatistics (FreeSurfaceStatistics.hpp).
+//
+// In a decomposed run (mpsFoam -parallel) every rank runs every function object at the same
+// steps (the schedules are the same on every rank) on the particles it owns: each computes its
+// partial result (sums, extremes, counts), reduces it over the ranks through the communicator,
+// and rank 0 writes the row. A ghost is another rank's owned particle and is left out (the
+// solver drops the ghosts at the end of a step, before the function objects run), so each
+// particle counts once. In a serial run the reductions return their argument: the rows are
+// those of a serial evaluation, bit for bit.
 
 #include "io/SelectionTable.hpp"
 #include "io/Time.hpp"
 #include "io/WriteSchedule.hpp"
 #include "kernel/Kernel.hpp"
+#include "parallel/Communicator.hpp"
 #include "particles/ParticleSet.hpp"
 
 #include <filesystem>
@@ -23,6 +32,9 @@ struct RunInfo
     const io::Case& caseDir;
     const io::Time& time;
     const kernel::Kernel& kernel;
+    /// The ranks whose particles the function objects reduce over (one rank, no MPI, unless
+    /// the run is decomposed).
+    parallel::Communicator comm = {};
 };
 
 /// One entry of functions { }: its writeControl decides when write() is called.
@@ -34,13 +46,16 @@ public:
     virtual ~FunctionObject() = default;
 
     const word& name() const { return name_; }
-    /// Called after every step; writes when the schedule says so.
+    /// Called after every step, on every rank; writes when the schedule says so.
     void execute(const ParticleSet& particles, bool solutionWritten);
-    /// Record the current state (one row of output), due or not.
+    /// Record the current state (one row of output), due or not: on every rank from the
+    /// particles it owns (a collective in a decomposed run), written by rank 0.
     virtual void write(const ParticleSet& particles) = 0;
 
 protected:
-    /// postProcessing/<name>/<startTime>/, created on first use.
+    /// Whether this rank writes the output files (rank 0, or the one rank of a serial run).
+    bool writesOutput() const { return run_.comm.master(); }
+    /// postProcessing/<name>/<startTime>/, created on first use (by the rank that writes).
     std::filesystem::path outputDirectory() const;
 
     const RunInfo& run_;

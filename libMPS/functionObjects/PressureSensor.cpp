@@ -60,6 +60,7 @@ PressureSensor::PressureSensor(const io::Dictionary& dict, const word& name, con
         dict.fatal("pressureSensor depth must be positive (it is in units of L0)",
                    dict.entry("depth").line);
 
+    if (!writesOutput()) return;
     file_ = std::make_unique<std::ofstream>(outputDirectory() / "p");
     *file_ << "# pressureSensor: sensing face " << size_ << " m across, normal (" << normal_.x()
            << " " << normal_.y() << " " << normal_.z() << "), depth " << depth_ << " m\n";
@@ -70,12 +71,19 @@ scalar PressureSensor::sample(const ParticleSet& particles, const Vector& centre
                               const Vector& normal, scalar size, scalar depth, scalar L0,
                               int dimension)
 {
+    return sums(particles, centre, normal, size, depth, L0, dimension).mean();
+}
+
+SensorSums PressureSensor::sums(const ParticleSet& particles, const Vector& centre,
+                                const Vector& normal, scalar size, scalar depth, scalar L0,
+                                int dimension)
+{
     // e1 (and e2 in 3-D) span the wall plane
     const Vector axis = std::abs(normal.x()) < 0.9 ? Vector::UnitX() : Vector::UnitY();
     Vector e1 = dimension == 2 ? Vector(-normal.y(), normal.x(), 0) : normal.cross(axis);
     e1.normalize();
     const Vector e2 = normal.cross(e1);
-    scalar sumA = 0, sumP = 0;
+    SensorSums onFace;
     for (std::size_t j = 0; j < particles.size(); ++j)
     {
         if (!particles.hasPressure(j)) continue;
@@ -83,19 +91,29 @@ scalar PressureSensor::sample(const ParticleSet& particles, const Vector& centre
         const scalar s = offset.dot(normal);
         if (std::abs(s) > depth) continue;
         const scalar a = faceShare(offset - s * normal, e1, e2, size, L0, dimension);
-        sumA += a;
-        sumP += a * particles.pressure[j];
+        onFace.area += a;
+        onFace.pressure += a * particles.pressure[j];
     }
-    return sumA > 0 ? sumP / sumA : 0.0;
+    return onFace;
 }
 
 void PressureSensor::write(const ParticleSet& particles)
 {
-    writeProbesTime(*file_, run_.time.value());
+    // sum: P is a ratio of two sums over the particles at the face, each particle owned by
+    // one rank, so the ranks' sums add up to the sums over every particle; one collective
+    // for the sums of every sensor, [area, pressure] per sensor
+    std::vector<scalar> partial;
     for (const auto& c : sensors_)
-        *file_ << std::setw(16)
-               << sample(particles, c, normal_, size_, depth_, run_.kernel.L0(),
-                         run_.kernel.dimension());
+    {
+        const SensorSums s = sums(particles, c, normal_, size_, depth_, run_.kernel.L0(),
+                                  run_.kernel.dimension());
+        partial.insert(partial.end(), {s.area, s.pressure});
+    }
+    const std::vector<scalar> total = run_.comm.sum(std::move(partial));
+    if (!writesOutput()) return;
+    writeProbesTime(*file_, run_.time.value());
+    for (std::size_t k = 0; k < sensors_.size(); ++k)
+        *file_ << std::setw(16) << SensorSums{total[2 * k], total[2 * k + 1]}.mean();
     *file_ << std::endl;
 }
 

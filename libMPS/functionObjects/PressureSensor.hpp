@@ -13,12 +13,24 @@
 // disc. On a lattice the tiles cover the face exactly, so a linear pressure field gives its
 // value at c. A sensor with no particle in reach reads 0 (dry). Output in the probes format
 // (Probes.hpp): postProcessing/<name>/<startTime>/p, one column per sensor.
+// Decomposed: sum_j a_j and sum_j a_j p_j are summed over the ranks, then divided.
 
 #include "functionObjects/FunctionObject.hpp"
 
 #include <fstream>
 
 namespace mps::functionObjects {
+
+/// The two sums of a sensor's area-weighted mean over some particles: sum_j a_j and
+/// sum_j a_j p_j. Sums over disjoint sets of particles add up to the sums over their union.
+struct SensorSums
+{
+    scalar area = 0;
+    scalar pressure = 0;
+
+    /// The mean pressure P (0 when dry: no particle on the face).
+    scalar mean() const { return area > 0 ? pressure / area : 0.0; }
+};
 
 /// pressureSensor { sensors ((x y z) ...); normal (-1 0 0); size 0.09; depth 1; }
 class PressureSensor : public FunctionObject
@@ -31,6 +43,10 @@ public:
     /// centre, unit normal into the fluid, particles within depth of it; L0 the tile side.
     static scalar sample(const ParticleSet& particles, const Vector& centre, const Vector& normal,
                          scalar size, scalar depth, scalar L0, int dimension);
+    /// The sums of that mean over particles (sample is their mean over all the particles).
+    static SensorSums sums(const ParticleSet& particles, const Vector& centre,
+                           const Vector& normal, scalar size, scalar depth, scalar L0,
+                           int dimension);
 
 private:
     std::vector<Vector> sensors_;

@@ -32,8 +32,9 @@ SurgeFront::SurgeFront(const io::Dictionary& dict, const word& name, const RunIn
     floor_ = dict.getOrDefault<scalar>("floor", 0);
     height_ = dict.getOrDefault<scalar>("height", 2) * run.kernel.L0();
     minNumberDensity_ = dict.getOrDefault<scalar>("minNumberDensity", 0.5) * run.kernel.n0();
-    file_.open(outputDirectory() / "surgeFront.dat");
     vertical_ = verticalAxis(run.kernel.dimension());
+    if (!writesOutput()) return;
+    file_.open(outputDirectory() / "surgeFront.dat");
     const char* axisName = axis_ == 0 ? "x" : "y";
     file_ << "# front: " << (sign_ > 0 ? "largest " : "smallest ") << axisName
           << " of fluid within " << height_ << " m of the floor "
@@ -44,6 +45,12 @@ SurgeFront::SurgeFront(const io::Dictionary& dict, const word& name, const RunIn
 scalar SurgeFront::front(const ParticleSet& particles, scalar floor, scalar height,
                          scalar minNumberDensity, int vertical, int axis, int sign)
 {
+    return sign * furthest(particles, floor, height, minNumberDensity, vertical, axis, sign);
+}
+
+scalar SurgeFront::furthest(const ParticleSet& particles, scalar floor, scalar height,
+                            scalar minNumberDensity, int vertical, int axis, int sign)
+{
     scalar x = std::numeric_limits<scalar>::lowest();
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
@@ -52,14 +59,17 @@ scalar SurgeFront::front(const ParticleSet& particles, scalar floor, scalar heig
         if (r[vertical] - floor > height || particles.numberDensity[i] < minNumberDensity) continue;
         x = std::max(x, sign * r[axis]);
     }
-    return sign * x;
+    return x;
 }
 
 void SurgeFront::write(const ParticleSet& particles)
 {
-    file_ << std::setprecision(10) << run_.time.value() << ' '
-          << front(particles, floor_, height_, minNumberDensity_, vertical_, axis_, sign_)
-          << std::endl;
+    // max: the front is the furthest particle, and the furthest over all the particles is the
+    // furthest of each rank's furthest (the lowest scalar on a rank with none)
+    const scalar x = run_.comm.max(
+        furthest(particles, floor_, height_, minNumberDensity_, vertical_, axis_, sign_));
+    if (!writesOutput()) return;
+    file_ << std::setprecision(10) << run_.time.value() << ' ' << sign_ * x << std::endl;
 }
 
 } // namespace mps::functionObjects

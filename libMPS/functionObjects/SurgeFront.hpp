@@ -4,6 +4,7 @@
 // (heights along y in 2-D, z in 3-D) that belong to the body of water (number density at
 // least minNumberDensity n0, which leaves out isolated spray). Output
 // postProcessing/<name>/<startTime>/surgeFront.dat (columns: time, front).
+// Decomposed: the largest over the ranks of sign x (the furthest along the direction).
 
 #include "functionObjects/FunctionObject.hpp"
 
@@ -23,6 +24,10 @@ public:
     /// vertical: the axis heights are measured along (1 in 2-D, 2 in 3-D).
     static scalar front(const ParticleSet& particles, scalar floor, scalar height,
                         scalar minNumberDensity, int vertical, int axis = 0, int sign = 1);
+    /// sign x front: the largest of sign r_i[axis] over the particles that qualify (the
+    /// lowest scalar if none does).
+    static scalar furthest(const ParticleSet& particles, scalar floor, scalar height,
+                           scalar minNumberDensity, int vertical, int axis, int sign);
 
 private:
     scalar floor_, height_, minNumberDensity_;

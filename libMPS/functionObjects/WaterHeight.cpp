@@ -24,6 +24,7 @@ WaterHeight::WaterHeight(const io::Dictionary& dict, const word& name, const Run
             gauges_.push_back(Vector(r.x(), r.y(), 0));
     floor_ = dict.getOrDefault<scalar>("floor", 0);
     minNumberDensity_ = dict.getOrDefault<scalar>("minNumberDensity", 0.5) * run.kernel.n0();
+    if (!writesOutput()) return;
     file_.open(outputDirectory() / "waterHeight.dat");
     if (dimension_ == 2)
     {
@@ -60,10 +61,16 @@ scalar WaterHeight::height(const ParticleSet& particles, const Vector& gauge, sc
 
 void WaterHeight::write(const ParticleSet& particles)
 {
-    file_ << std::setprecision(10) << run_.time.value();
+    // max: a gauge's height is that of its highest particle, and the highest over all the
+    // particles is the highest of each rank's highest (0, dry, on a rank with none there)
+    std::vector<scalar> heights;
     for (const Vector& gauge : gauges_)
-        file_ << ' '
-              << height(particles, gauge, floor_, minNumberDensity_, run_.kernel.L0(), dimension_);
+        heights.push_back(
+            height(particles, gauge, floor_, minNumberDensity_, run_.kernel.L0(), dimension_));
+    heights = run_.comm.max(std::move(heights));
+    if (!writesOutput()) return;
+    file_ << std::setprecision(10) << run_.time.value();
+    for (const scalar h : heights) file_ << ' ' << h;
     file_ << std::endl;
 }
 

@@ -4,7 +4,7 @@
 // at (x y), a column |x - xg|, |y - yg| < L0; heights along y in 2-D, z in 3-D) that belongs
 // to the body of water (number density at least minNumberDensity n0, which leaves out
 // spray), plus half a spacing (a particle stands for the water up to L0/2 above its centre).
-// 0 when the gauge is dry.
+// 0 when the gauge is dry. Decomposed: the largest of the ranks' heights.
 // Output postProcessing/<name>/<startTime>/waterHeight.dat (columns: time, one per gauge).
 
 #include "functionObjects/FunctionObject.hpp"

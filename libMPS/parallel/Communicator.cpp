@@ -8,6 +8,7 @@
 #include <exception>
 #include <limits>
 #include <numeric>
+#include <utility>
 
 namespace mps::parallel {
 
@@ -19,6 +20,19 @@ template <class T> T reduce(bool mpi, T value, MPI_Datatype type, MPI_Op op)
     T result{};
     MPI_Allreduce(&value, &result, 1, type, op, MPI_COMM_WORLD);
     return result;
+}
+
+/// Element by element (in place in values); every rank passes as many values.
+template <class T> std::vector<T> reduceEach(bool mpi, std::vector<T> values, MPI_Datatype type,
+                                             MPI_Op op)
+{
+    if (!mpi || values.empty()) return values;
+    if (values.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+        throw FatalError("a reduction of " + std::to_string(values.size()) +
+                         " values is larger than MPI's int counts allow");
+    MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), type, op,
+                  MPI_COMM_WORLD);
+    return values;
 }
 
 /// Displacements of a list of counts (MPI's v-collectives take int counts).
@@ -68,6 +82,19 @@ scalar Communicator::min(scalar v) const
 label Communicator::min(label v) const
 {
     return reduce(mpi_, v, MPI_INT64_T, MPI_MIN);
+}
+
+std::vector<scalar> Communicator::sum(std::vector<scalar> values) const
+{
+    return reduceEach(mpi_, std::move(values), MPI_DOUBLE, MPI_SUM);
+}
+std::vector<label> Communicator::sum(std::vector<label> values) const
+{
+    return reduceEach(mpi_, std::move(values), MPI_INT64_T, MPI_SUM);
+}
+std::vector<scalar> Communicator::max(std::vector<scalar> values) const
+{
+    return reduceEach(mpi_, std::move(values), MPI_DOUBLE, MPI_MAX);
 }
 
 std::vector<std::vector<char>>

@@ -32,6 +32,11 @@ public:
     label max(label value) const;
     scalar min(scalar value) const;
     label min(label value) const;
+    /// Element by element over the ranks (every rank passes as many values): partial results
+    /// of several quantities in one collective.
+    std::vector<scalar> sum(std::vector<scalar> values) const;
+    std::vector<label> sum(std::vector<label> values) const;
+    std::vector<scalar> max(std::vector<scalar> values) const;
 
     /// send[q] goes to rank q (send has size() buffers, send[rank()] is returned to itself);
     /// returns received, received[q] being what rank q sent to this one.

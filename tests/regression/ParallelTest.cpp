@@ -3,7 +3,9 @@
 //   the coarse hydrostatic tank and the coarse Zhou dam break over their first 100 steps on
 //   one rank (serial, BoomerAMG) and on two: the same particles at every write, fields equal
 //   to 1e-9 (the pressure solved to 1e-11, so that what differs is the decomposition's, not
-//   the solver's own error, which is of the order of its tolerance);
+//   the solver's own error, which is of the order of its tolerance); the function objects'
+//   rows (postProcessing/), which two ranks reduce from their partial results, the serial
+//   rows within the same tolerance;
 //   a -np 2 run killed (SIGKILL, every rank) and restarted gives the uninterrupted one bit for
 //   bit (the run is cut anew at every write, as a restart cuts it);
 //   bad input: each a clear error and exit status 1.
@@ -15,10 +17,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <sstream>
 
 using namespace mps;
 namespace fs = std::filesystem;
@@ -98,7 +102,88 @@ label count(const ParticleSet& p, ParticleType t)
 /// the PPE to a relative residual of 1e-11 (pressureSolverTolerance): solved to the comparison
 /// tolerance itself, the two solutions differ by the solver's own error, which is of the order
 /// of its tolerance (the dam break solved to 1e-9 differed by 1.09e-9 of max p at one write,
-/// solved to 1e-5 by 1.2e-5) and would hide a decomposition error of that size.
+/// solved to 1e-5 by 1.2e-5) and would hide a decomposition error of that size. Then the
+/// function objects' rows, by expectFunctionObjectsAgree with the same tolerance.
+/// The comment lines ('#') of a function object's output file.
+std::vector<std::string> headerLines(const fs::path& file)
+{
+    std::vector<std::string> header;
+    std::istringstream in(test::readText(file));
+    for (std::string line; std::getline(in, line);)
+        if (!line.empty() && line[0] == '#') header.push_back(line);
+    return header;
+}
+
+/// What a function object's output file holds, by its name, and the significant digits it is
+/// written with (Probes.cpp, PressureSensor.cpp: 8; the others 10).
+struct OutputKind
+{
+    enum Quantity { pressure, velocity, length, count } quantity;
+    int digits;
+};
+const std::map<std::string, OutputKind> outputKinds{
+    {"p", {OutputKind::pressure, 8}},                 // probes, pressureSensor
+    {"U", {OutputKind::velocity, 8}},                 // probes
+    {"waterHeight.dat", {OutputKind::length, 10}},    // waterHeight
+    {"surgeFront.dat", {OutputKind::length, 10}},     // surgeFront
+    {"freeSurfaceStatistics.dat", {OutputKind::count, 10}},
+};
+
+/// Every file under serial's postProcessing/ has its twin under parallel's, with the same
+/// header and times, row for row, and values within the fields' tolerance (tol = 1e-9):
+/// pressures within tol max|p| (pressureScale: the largest |p| of the serial fields written),
+/// lengths (water heights, surge front) within tol L0, velocities within tol of the file's
+/// largest component, counts (freeSurfaceStatistics) equal; plus one unit in the last digit
+/// written, since two values that close can round to neighbouring printed numbers.
+void expectFunctionObjectsAgree(const fs::path& serial, const fs::path& parallel, scalar L0,
+                                scalar pressureScale, scalar tolerance)
+{
+    std::size_t files = 0;
+    for (const auto& entry : fs::recursive_directory_iterator(serial / "postProcessing"))
+    {
+        if (!entry.is_regular_file()) continue;
+        const fs::path relative = fs::relative(entry.path(), serial);
+        const fs::path twin = parallel / relative;
+        ASSERT_TRUE(fs::exists(twin)) << relative;
+        ASSERT_TRUE(outputKinds.count(relative.filename().string())) << relative;
+        const OutputKind kind = outputKinds.at(relative.filename().string());
+        EXPECT_EQ(headerLines(entry.path()), headerLines(twin)) << relative;
+        const test::ProbeSeries a = test::readProbes(entry.path());
+        const test::ProbeSeries b = test::readProbes(twin);
+        ASSERT_EQ(a.time, b.time) << relative;
+        ASSERT_GE(a.time.size(), 3u) << relative;
+        scalar largest = 0;
+        for (const auto& row : a.values)
+            for (const scalar v : row) largest = std::max(largest, std::abs(v));
+        const scalar scale = kind.quantity == OutputKind::pressure ? pressureScale
+                             : kind.quantity == OutputKind::length ? L0
+                             : kind.quantity == OutputKind::velocity ? largest
+                                                                     : 0.0;
+        scalar worst = 0;
+        for (std::size_t i = 0; i < a.time.size(); ++i)
+        {
+            ASSERT_EQ(a.values[i].size(), b.values[i].size()) << relative << " t = " << a.time[i];
+            for (std::size_t k = 0; k < a.values[i].size(); ++k)
+            {
+                const scalar va = a.values[i][k], vb = b.values[i][k];
+                const scalar magnitude = std::max(std::abs(va), std::abs(vb));
+                const scalar lastDigit =
+                    kind.quantity == OutputKind::count || magnitude == 0
+                        ? 0.0
+                        : std::pow(10.0, std::floor(std::log10(magnitude)) - (kind.digits - 1));
+                EXPECT_LE(std::abs(va - vb), tolerance * scale + lastDigit)
+                    << relative << " t = " << a.time[i] << " column " << k << ": " << va
+                    << " (1 rank) " << vb << " (2 ranks)";
+                worst = std::max(worst, std::abs(va - vb));
+            }
+        }
+        std::cout << relative.string() << ": " << a.time.size() << " rows, max difference "
+                  << worst << "\n";
+        ++files;
+    }
+    EXPECT_GT(files, 0u);
+}
+
 void expectOneAndTwoRanksAgree(const fs::path& serial, const fs::path& parallel, scalar L0)
 {
     const scalar tolerance = 1e-9;
@@ -114,6 +199,7 @@ void expectOneAndTwoRanksAgree(const fs::path& serial, const fs::path& parallel,
     const auto parallelTimes = io::Time::listTimes(parallel);
     ASSERT_EQ(times.size(), parallelTimes.size());
     ASSERT_GE(times.size(), 3u);
+    scalar pressureScale = 0;
     for (std::size_t k = 0; k < times.size(); ++k)
     {
         ASSERT_EQ(times[k].name, parallelTimes[k].name);
@@ -130,7 +216,33 @@ void expectOneAndTwoRanksAgree(const fs::path& serial, const fs::path& parallel,
         std::cout << "t = " << times[k].name << ": max |dp| " << d.pressure << " Pa of "
                   << d.pressureScale << ", max |dr| " << d.position << " m, max |dv| " << d.velocity
                   << " m/s\n";
+        pressureScale = std::max(pressureScale, d.pressureScale);
     }
+    expectFunctionObjectsAgree(serial, parallel, L0, pressureScale, tolerance);
+}
+
+/// To the dam break's function objects (its wall probes, sensors and gauges are dry in the
+/// first 100 steps; its surge front is not), ones in the water that some rank boundary cuts
+/// wherever the cut at equal particle counts falls: probes (p and U) along x every 0.04 m,
+/// closer than their radius (2.1 L0 = 0.042 m), pressure sensors on the floor every 0.08 m
+/// (0.09 m wide), water-height gauges every 0.05 m, and freeSurfaceStatistics.
+void addAcrossTheCut(const fs::path& controlDict)
+{
+    std::ostringstream probes, sensors, gauges;
+    for (int k = 0; k < 32; ++k) probes << " (" << 0.02 + 0.04 * k << " 0.1 0)";
+    for (int k = 0; k < 16; ++k) sensors << " (" << 0.04 + 0.08 * k << " 0 0)";
+    for (int k = 0; k < 26; ++k) gauges << " " << 0.025 + 0.05 * k;
+    const std::string entries =
+        "    columnProbes { type probes; fields (p U); probeLocations (" + probes.str() +
+        "); }\n    floorSensors { type pressureSensor; sensors (" + sensors.str() +
+        "); normal (0 1 0); size 0.09; }\n    columnHeights { type waterHeight; gauges (" +
+        gauges.str() + "); }\n    surfaceStatistics { type freeSurfaceStatistics; }\n";
+    std::string text = test::readText(controlDict);
+    const std::string opening = "functions\n{\n";
+    const auto at = text.find(opening);
+    ASSERT_NE(at, std::string::npos) << controlDict;
+    text.insert(at + opening.size(), entries);
+    std::ofstream(controlDict, std::ios::binary) << text;
 }
 
 } // namespace
@@ -162,6 +274,7 @@ TEST(RegressionParallel, damBreakOnOneAndTwoRanksAgree)
         test::setEntry(cases[k] / "constant" / "particleProperties", "L0", "0.02");
         test::setEntry(cases[k] / "system" / "controlDict", "endTime", "0.05");
         test::setEntry(cases[k] / "system" / "controlDict", "writeInterval", "0.01");
+        addAcrossTheCut(cases[k] / "system" / "controlDict");
         useBoomerAMGConverged(cases[k]);
     }
     expectOneAndTwoRanksAgree(cases[0], cases[1], 0.02);

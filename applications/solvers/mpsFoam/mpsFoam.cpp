@@ -159,7 +159,7 @@ int main(int argc, char* argv[])
                                             : mps::solver::Execution::serial);
         const mps::parallel::ParallelRun* decomposed = solver.parallelRun();
         // every particle, on the rank that writes: the solver's own in a serial run, gathered
-        // to rank 0 (everyRank: to every rank) in a parallel one
+        // to rank 0 (everyRank: to every rank) in a parallel one, for the writes
         mps::ParticleSet gathered;
         auto everyParticle = [&](bool everyRank) -> const mps::ParticleSet& {
             if (!decomposed) return solver.particles();
@@ -167,18 +167,16 @@ int main(int argc, char* argv[])
                                  : decomposed->gather(solver.particles());
             return gathered;
         };
-        const mps::functionObjects::RunInfo run{caseDir, time, solver.kernel()};
+        // the function objects run on every rank, on the particles it owns, and reduce their
+        // values over comm; rank 0 writes their files
+        const mps::functionObjects::RunInfo run{caseDir, time, solver.kernel(), comm};
         std::optional<mps::functionObjects::FunctionObjectList> functions;
         std::optional<mps::io::VTKWriter> vtk;
         // rank 0's output set-up can fail where the other ranks' cannot: they fail with it
         mps::parallel::agreeOnErrors(comm, [&] {
-            if (!comm.master()) return;
             functions.emplace(time.controlDict(), run);
-            vtk.emplace(caseDir.root(), time.value());
+            if (comm.master()) vtk.emplace(caseDir.root(), time.value());
         });
-        // the same on every rank: whether the function objects need the particles each step
-        const bool hasFunctions =
-            !time.controlDict().subDictOrEmpty("functions").keys().empty();
         {
             const mps::ParticleSet& all = everyParticle(false);
             if (vtk && !vtk->exists(time.timeIndex()))
@@ -204,16 +202,15 @@ int main(int argc, char* argv[])
 
             {
                 mps::solver::PhaseTimer::Scope output(solver.timer(), "output");
-                if (hasFunctions || time.writeTime())
+                // collectives, at the same steps on every rank (the same schedules)
+                functions->execute(solver.particles(), time.writeTime());
+                if (time.writeTime())
                 {
-                    const mps::ParticleSet& all = everyParticle(time.writeTime());
-                    mps::parallel::agreeOnErrors(comm, [&] {
-                        if (functions) functions->execute(all, time.writeTime());
-                        if (time.writeTime()) writeSolution(time, all, vtk);
-                    });
+                    const mps::ParticleSet& all = everyParticle(true);
+                    mps::parallel::agreeOnErrors(comm, [&] { writeSolution(time, all, vtk); });
                     // a parallel run starts again from what it wrote, cut anew: balanced, and
                     // on the path a restart from this time takes
-                    if (time.writeTime()) solver.redistribute(all);
+                    solver.redistribute(all);
                 }
                 if (time.writeTime())
                 {
