@@ -53,7 +53,9 @@ add_executable(testTutorials regression/TutorialTest.cpp regression/BadInputTest
                              regression/ParaMPSTest.cpp regression/ThreeDimensionsTest.cpp
                              regression/ParallelTest.cpp
                              regression/CaseRunner.cpp regression/main.cpp)
-target_link_libraries(testTutorials PRIVATE MPS GTest::gtest)
+# VTK: the parallel test reads the .pvtp pieces with VTK's reader
+target_link_libraries(testTutorials PRIVATE MPS GTest::gtest ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS testTutorials MODULES ${VTK_LIBRARIES})
 target_compile_definitions(testTutorials PRIVATE
     MPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" MPS_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
     MPS_TEST_TMP="${CMAKE_BINARY_DIR}/testTmp")

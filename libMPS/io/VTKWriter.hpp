@@ -1,34 +1,53 @@
 #pragma once
 // ParaView output: one binary .vtp (VTK XML PolyData) per write, and a .pvd collection that
-// ParaView opens as one time series. The only file in libMPS that includes VTK.
+// ParaView opens as one time series; in a decomposed run (mpsFoam -parallel) each rank writes
+// its particles as one piece and the .pvd names a .pvtp summary of the pieces, which ParaView
+// opens as one dataset. The only file in libMPS that includes VTK.
 
+#include "parallel/Communicator.hpp"
 #include "particles/ParticleSet.hpp"
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace mps::io {
 
-/// Writes <case>/VTK/<case>_<index>.vtp and keeps <case>/VTK/<case>.pvd listing every write.
+/// Writes <case>/VTK/<case>_<index>.vtp and keeps <case>/VTK/<case>.pvd listing every write;
+/// written in pieces: <case>/VTK/<case>_<index>.pvtp naming <case>_<index>/<case>_<index>_<rank>.vtp.
+/// <case> is the case directory's own name (of its canonical path: "-case ." is the current
+/// directory's name).
 class VTKWriter
 {
 public:
-    /// Entries of an existing .pvd up to startTime are kept (a restarted run continues its
-    /// series; later entries belonged to the run it replaces).
+    /// One process writes every particle. Entries of an existing .pvd up to startTime are kept
+    /// (a restarted run continues its series; later entries belonged to the run it replaces).
     VTKWriter(const std::filesystem::path& caseRoot, scalar startTime);
+    /// Every rank of comm (MPI_COMM_WORLD) writes its own particles as one piece; rank 0 writes
+    /// the summary and the .pvd. Constructed, and write() called, on every rank together.
+    VTKWriter(const std::filesystem::path& caseRoot, scalar startTime,
+              const parallel::Communicator& comm);
+    ~VTKWriter();
+    VTKWriter(const VTKWriter&) = delete;
+    VTKWriter& operator=(const VTKWriter&) = delete;
 
-    /// Write the particles at time t; inactive particles are left out.
+    /// Write the particles at time t (in pieces: this rank's); inactive particles are left out.
     void write(const ParticleSet& particles, scalar t, label timeIndex);
 
-    /// Whether the file of step timeIndex is on disk (a restart does not write it again).
+    /// Whether the file of step timeIndex is on disk, as a .vtp or a .pvtp (a restart does not
+    /// write it again, whichever way it was written).
     bool exists(label timeIndex) const;
 
     const std::filesystem::path& pvdPath() const { return pvd_; }
 
 private:
+    struct PieceController; // VTK's MPI controller, kept out of this header
+    void writeSerial(const ParticleSet& particles, const std::string& file) const;
+    void writePiece(const ParticleSet& particles, const std::string& summary, label timeIndex);
+    void addToCollection(scalar t, const std::string& file);
     void writeCollection() const;
-    std::string fileName(label timeIndex) const;
+    std::string baseName(label timeIndex) const;
 
     struct Item
     {
@@ -39,6 +58,8 @@ private:
     std::string caseName_;
     std::filesystem::path pvd_;
     std::vector<Item> items_;
+    parallel::Communicator comm_;
+    std::unique_ptr<PieceController> pieces_; ///< null: one process writes everything
 };
 
 } // namespace mps::io

@@ -15,10 +15,17 @@
 
 #include <gtest/gtest.h>
 
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPPolyDataReader.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <regex>
 
 using namespace mps;
 namespace fs = std::filesystem;
@@ -93,6 +100,87 @@ label count(const ParticleSet& p, ParticleType t)
     return static_cast<label>(std::count(p.type.begin(), p.type.end(), t));
 }
 
+/// The (time, file) entries of VTK/<case>.pvd, in order.
+std::vector<std::pair<std::string, std::string>> series(const fs::path& caseDir)
+{
+    const std::string text =
+        test::readText(caseDir / "VTK" / (caseDir.filename().string() + ".pvd"));
+    const std::regex item(R"re(<DataSet timestep="([^"]+)"[^>]*file="([^"]+)")re");
+    std::vector<std::pair<std::string, std::string>> entries;
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), item);
+         it != std::sregex_iterator(); ++it)
+        entries.emplace_back((*it)[1].str(), (*it)[2].str());
+    return entries;
+}
+
+/// The VTK output of a -np 2 run: its .pvd names a .pvtp at every time (the serial run's a
+/// .vtp); the last, read by VTK's vtkXMLPPolyDataReader, has 2 pieces holding the serial run's
+/// active particles at that time, each once, and their p is the parallel run's time directory's
+/// by id, bit for bit (both binary doubles).
+void expectPiecesHoldTheTimeDirectory(const fs::path& serial, const fs::path& parallel)
+{
+    const auto serialSeries = series(serial);
+    const auto parallelSeries = series(parallel);
+    ASSERT_EQ(serialSeries.size(), parallelSeries.size());
+    for (std::size_t k = 0; k < serialSeries.size(); ++k)
+    {
+        EXPECT_TRUE(serialSeries[k].second.ends_with(".vtp")) << serialSeries[k].second;
+        EXPECT_TRUE(parallelSeries[k].second.ends_with(".pvtp")) << parallelSeries[k].second;
+    }
+    const std::string last = io::Time::listTimes(parallel).back().name;
+    ASSERT_EQ(std::stod(parallelSeries.back().first), std::stod(last));
+
+    vtkNew<vtkXMLPPolyDataReader> reader;
+    reader->SetFileName((parallel / "VTK" / parallelSeries.back().second).c_str());
+    reader->Update();
+    EXPECT_EQ(reader->GetNumberOfPieces(), 2);
+    vtkPolyData* data = reader->GetOutput();
+    const ParticleSet written = io::readTimeDirectory(parallel, last);
+    const ParticleSet serialWritten = io::readTimeDirectory(serial, last);
+    const auto active = static_cast<vtkIdType>(
+        serialWritten.size() - static_cast<std::size_t>(count(serialWritten, ParticleType::inactive)));
+    ASSERT_EQ(data->GetNumberOfPoints(), active);
+    vtkDataArray* id = data->GetPointData()->GetArray("id");
+    vtkDataArray* p = data->GetPointData()->GetArray("p");
+    ASSERT_NE(id, nullptr);
+    ASSERT_NE(p, nullptr);
+    std::map<label, scalar> pressureOf;
+    for (std::size_t i = 0; i < written.size(); ++i)
+        pressureOf[written.id[i]] = written.pressure[i];
+    std::map<label, int> seen;
+    std::size_t differing = 0;
+    for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
+    {
+        const auto particle = static_cast<label>(id->GetTuple1(i));
+        ++seen[particle];
+        const auto found = pressureOf.find(particle);
+        differing += found == pressureOf.end() || found->second != p->GetTuple1(i);
+    }
+    EXPECT_EQ(seen.size(), static_cast<std::size_t>(active)) << "a particle in two pieces";
+    EXPECT_EQ(differing, 0u) << "of " << active << " particles at t = " << last;
+}
+
+/// paraMPS reads a series of .pvtp pieces as one of .vtp files: the state it writes for the
+/// -np 2 run is the serial run's (the same colour range, from the largest p of the first time
+/// over the pieces, and the same camera, from the bounds of every piece), case names aside.
+void expectParaMPSStatesAgree(const fs::path& serial, const fs::path& parallel)
+{
+    std::string states[2];
+    const fs::path cases[2] = {serial, parallel};
+    for (int k = 0; k < 2; ++k)
+    {
+        const auto run = test::runCommand(
+            test::quoted(fs::path(MPS_SOURCE_DIR) / "bin" / "paraMPS") + " -stateOnly -case " +
+                test::quoted(cases[k]),
+            cases[k] / "log.paraMPS");
+        ASSERT_EQ(run.status, 0) << run.output;
+        states[k] = std::regex_replace(
+            test::readText(cases[k] / (cases[k].filename().string() + ".pvsm")),
+            std::regex(cases[k].filename().string()), "CASE");
+    }
+    EXPECT_EQ(states[0], states[1]);
+}
+
 /// Run serial on one rank (no -parallel) and parallel, a copy of it, on two; compare every
 /// written time: |p_1 - p_2| <= tol max|p|, |r_1 - r_2| <= tol L0 with tol = 1e-9. Both solve
 /// the PPE to a relative residual of 1e-11 (pressureSolverTolerance): solved to the comparison
@@ -131,6 +219,7 @@ void expectOneAndTwoRanksAgree(const fs::path& serial, const fs::path& parallel,
                   << d.pressureScale << ", max |dr| " << d.position << " m, max |dv| " << d.velocity
                   << " m/s\n";
     }
+    expectPiecesHoldTheTimeDirectory(serial, parallel);
 }
 
 } // namespace
@@ -148,6 +237,7 @@ TEST(RegressionParallel, hydrostaticOnOneAndTwoRanksAgree)
         useBoomerAMGConverged(cases[k]);
     }
     expectOneAndTwoRanksAgree(cases[0], cases[1], 0.02);
+    expectParaMPSStatesAgree(cases[0], cases[1]);
 }
 
 TEST(RegressionParallel, damBreakOnOneAndTwoRanksAgree)

@@ -79,24 +79,28 @@ void solveStep(mps::solver::Solver& solver, const mps::io::Time& time,
     }
 }
 
-/// The time directory, its VTK file, and purgeWrite; vtk is absent on the ranks that do not
-/// write (all but rank 0 of a parallel run), which keep the time's record of writes all the
-/// same.
-void writeSolution(mps::io::Time& time, const mps::ParticleSet& particles,
-                   std::optional<mps::io::VTKWriter>& vtk)
+/// The time directory and purgeWrite; all is every particle on the rank that writes (rank 0
+/// of a parallel run), while the other ranks keep the time's record of writes all the same.
+void writeTimeDirectory(mps::io::Time& time, const mps::ParticleSet& all, bool writes)
 {
     const std::string name = time.timeName();
     std::cout << "Writing fields at time = " << name << std::endl;
     const auto& root = time.caseDir().root();
-    if (vtk)
-    {
-        mps::io::writeTimeDirectory(root, name, particles,
+    if (writes)
+        mps::io::writeTimeDirectory(root, name, all,
                                     {time.value(), time.timeIndex(), time.deltaT()},
                                     time.writeFormat(), time.writePrecision());
-        vtk->write(particles, time.value(), time.timeIndex());
-    }
     for (const auto& old : time.recordWrite(name))
-        if (vtk && old != name) std::filesystem::remove_all(root / old);
+        if (writes && old != name) std::filesystem::remove_all(root / old);
+}
+
+/// The VTK file of this time: one .vtp in a serial run; in a parallel one every rank writes
+/// the particles it owns as a piece of a .pvtp (together: VTK's writer gathers which pieces
+/// were written), so that ParaView opens the time as one dataset.
+void writeVTK(mps::io::VTKWriter& vtk, const mps::io::Time& time, const mps::ParticleSet& owned,
+              const mps::parallel::Communicator& comm)
+{
+    mps::parallel::agreeOnErrors(comm, [&] { vtk.write(owned, time.value(), time.timeIndex()); });
 }
 
 /// The end of the log: time per phase, solver summary, particles lost, where the results are.
@@ -172,18 +176,19 @@ int main(int argc, char* argv[])
         std::optional<mps::io::VTKWriter> vtk;
         // rank 0's output set-up can fail where the other ranks' cannot: they fail with it
         mps::parallel::agreeOnErrors(comm, [&] {
-            if (!comm.master()) return;
-            functions.emplace(time.controlDict(), run);
-            vtk.emplace(caseDir.root(), time.value());
+            if (comm.master()) functions.emplace(time.controlDict(), run);
+            if (decomposed)
+                vtk.emplace(caseDir.root(), time.value(), comm);
+            else
+                vtk.emplace(caseDir.root(), time.value());
         });
         // the same on every rank: whether the function objects need the particles each step
         const bool hasFunctions =
             !time.controlDict().subDictOrEmpty("functions").keys().empty();
-        {
-            const mps::ParticleSet& all = everyParticle(false);
-            if (vtk && !vtk->exists(time.timeIndex()))
-                vtk->write(all, time.value(), time.timeIndex());
-        }
+        // the start time's VTK file, unless a run before this one wrote it (rank 0's view of
+        // the disk decides, for every rank)
+        if (comm.max(mps::label(comm.master() && vtk->exists(time.timeIndex()))) == 0)
+            writeVTK(*vtk, time, solver.particles(), comm);
 
         std::signal(SIGINT, onStopSignal);
         std::signal(SIGTERM, onStopSignal);
@@ -209,8 +214,9 @@ int main(int argc, char* argv[])
                     const mps::ParticleSet& all = everyParticle(time.writeTime());
                     mps::parallel::agreeOnErrors(comm, [&] {
                         if (functions) functions->execute(all, time.writeTime());
-                        if (time.writeTime()) writeSolution(time, all, vtk);
+                        if (time.writeTime()) writeTimeDirectory(time, all, comm.master());
                     });
+                    if (time.writeTime()) writeVTK(*vtk, time, solver.particles(), comm);
                     // a parallel run starts again from what it wrote, cut anew: balanced, and
                     // on the path a restart from this time takes
                     if (time.writeTime()) solver.redistribute(all);
