@@ -61,6 +61,7 @@ add_library(MPS SHARED
     pressure/WeaklyCompressibleJandaghianShakibaeinia2020.cpp
     parallel/Communicator.cpp
     parallel/Decomposition.cpp
+    parallel/LaunchedRanks.cpp
     parallel/MPIEnvironment.cpp
     parallel/ParallelRun.cpp
     parallel/ParticleBuffer.cpp

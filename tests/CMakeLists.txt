@@ -35,6 +35,7 @@ mps_unit_test(testWallPressure unit/boundaries/WallPressureTest.cpp)
 mps_unit_test(testPressureSensor unit/functionObjects/PressureSensorTest.cpp)
 mps_unit_test(testWeaklyCompressible unit/pressure/WeaklyCompressibleTest.cpp)
 mps_unit_test(testDecomposition unit/parallel/DecompositionTest.cpp)
+mps_unit_test(testLaunchedRanks unit/parallel/LaunchedRanksTest.cpp)
 
 # The particle exchange on two ranks: mpirun -np 2 (as root too), through runMPI.sh, which
 # exits 77 (ctest: skipped, not failed) where there is no mpirun

@@ -347,4 +347,20 @@ TEST(RegressionParallel, badInputIsOneClearErrorAndExitStatusOne)
     test::setEntry(caseDir / "system" / "mpsSolution", "solver", "PCG");
     expectError("solver", "pressure solver PCG solves on one rank only; with -parallel use "
                           "solver BoomerAMG");
+
+    // mpirun without -parallel: two serial copies would write the same files; each rank
+    // stops before it starts MPI or reads the case
+    const auto serialCopies = test::runCommand(
+        "OMP_NUM_THREADS=1 mpirun --allow-run-as-root --oversubscribe -np 2 " +
+            std::string(MPS_BIN_DIR) + "/mpsFoam -case " + test::quoted(caseDir),
+        caseDir / "log.mpsFoam.withoutParallel");
+    EXPECT_EQ(serialCopies.status, 1) << serialCopies.output;
+    EXPECT_NE(serialCopies.output.find(
+                  "--> FATAL ERROR: mpsFoam was started by mpirun on 2 ranks "
+                  "(OMPI_COMM_WORLD_SIZE=2) without -parallel: each rank would run the whole "
+                  "case and write the same files. Run mpirun -np N mpsFoam -parallel "
+                  "(system/decomposeParDict), or mpsFoam without mpirun\n"),
+              std::string::npos)
+        << serialCopies.output;
+    EXPECT_EQ(serialCopies.output.find("Create time"), std::string::npos);
 }

@@ -12,6 +12,7 @@
 #include "io/TimeDirectory.hpp"
 #include "io/VTKWriter.hpp"
 #include "parallel/Communicator.hpp"
+#include "parallel/LaunchedRanks.hpp"
 #include "solver/SetDeltaT.hpp"
 #include "solver/Solver.hpp"
 #include "solver/StepReport.hpp"
@@ -134,6 +135,9 @@ int main(int argc, char* argv[])
         // a parallel run: every rank runs this program; rank 0 alone prints the log and
         // writes (the output is gathered to it in the serial format, docs/parallel.md)
         const bool parallel = args.found("parallel");
+        // mpirun -np N without -parallel would run N serial copies writing the same files;
+        // seen from the launcher's environment, before anything of MPI is started
+        if (!parallel) mps::parallel::checkNotLaunchedOnSeveralRanks("mpsFoam");
         const mps::parallel::Communicator comm =
             parallel ? mps::parallel::Communicator::world() : mps::parallel::Communicator();
         static NullBuffer nowhere;
