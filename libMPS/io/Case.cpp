@@ -8,7 +8,19 @@ namespace mps::io {
 
 namespace fs = std::filesystem;
 
-Case::Case(const fs::path& root) : root_(fs::absolute(root).lexically_normal())
+namespace {
+
+/// The absolute, normal path without the trailing separator that "." and "dir/" leave.
+fs::path withoutTrailingSeparator(const fs::path& root)
+{
+    fs::path p = fs::absolute(root).lexically_normal();
+    if (!p.has_filename() && p != p.root_path()) p = p.parent_path();
+    return p;
+}
+
+} // namespace
+
+Case::Case(const fs::path& root) : root_(withoutTrailingSeparator(root))
 {
     if (!fs::is_directory(root_))
         throw FatalError("case directory \"" + root_.string() + "\" does not exist");
@@ -23,6 +35,8 @@ Dictionary Case::readDict(const std::string& relative) const
                          "\"");
     return Dictionary::read(p, relative);
 }
+
+std::string Case::name() const { return fs::canonical(root_).filename().string(); }
 
 bool Case::exists(const std::string& relative) const { return fs::exists(path(relative)); }
 

@@ -16,8 +16,11 @@ public:
     /// Checks that the directory exists and sets FOAM_CASE for #include "$FOAM_CASE/...".
     explicit Case(const std::filesystem::path& root);
 
+    /// The absolute path, without a trailing separator ("-case ." is the current directory).
     const std::filesystem::path& root() const { return root_; }
-    std::string name() const { return root_.filename().string(); }
+    /// The directory's own name: the last component of its canonical path (through symbolic
+    /// links), as the VTK series is named.
+    std::string name() const;
     std::filesystem::path path(const std::string& relative) const { return root_ / relative; }
 
     /// Read "system/<name>" or "constant/<name>": a missing file is a FatalError naming it.

@@ -75,9 +75,12 @@ void configure(vtkXMLWriter& writer)
     writer.EncodeAppendedDataOff();
 }
 
+/// The case directory's own name, its canonical path's last component: "-case ." and
+/// "-case dir/" name the directory, not "." or "" (a series VTK/.pvd), and a symbolic link
+/// the directory it points to.
 std::string directoryName(const fs::path& caseRoot)
 {
-    return caseRoot.filename().string();
+    return fs::canonical(caseRoot).filename().string();
 }
 
 } // namespace

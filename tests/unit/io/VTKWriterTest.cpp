@@ -1,5 +1,7 @@
-// The .vtp files read back with VTK's own reader; the .pvd lists every write.
+// The .vtp files read back with VTK's own reader; the .pvd lists every write and is named
+// by the case directory.
 
+#include "io/Case.hpp"
 #include "io/VTKWriter.hpp"
 
 #include <gtest/gtest.h>
@@ -90,4 +92,34 @@ TEST(VTKWriter, threeDimensionalPositionsAndVelocitiesReadBack)
             EXPECT_NEAR(u[d], p.velocity[i][d], 1e-6) << "particle " << i << ", component " << d;
         }
     }
+}
+
+TEST(VTKWriter, seriesIsNamedByTheCaseDirectoryWhateverPathNamesIt)
+{
+    const auto root = fs::path(MPS_TEST_TMP) / "vtk" / "namedCase";
+    const auto link = fs::path(MPS_TEST_TMP) / "vtk" / "linkToNamedCase";
+    fs::remove_all(root);
+    fs::remove(link);
+    fs::create_directories(root);
+    fs::create_directory_symlink(root, link);
+    ParticleSet p;
+    p.add(Vector(0, 0, 0), ParticleType::fluid, 0);
+    // "-case .", "-case dir/", "-case dir/./" and a link all name the directory itself
+    const fs::path here = fs::current_path();
+    fs::current_path(root);
+    const std::vector<fs::path> spellings = {".", root.string() + "/", root / ".", link};
+    for (const fs::path& spelling : spellings)
+    {
+        fs::remove_all(root / "VTK");
+        const io::VTKWriter writer(spelling, 0);
+        EXPECT_EQ(writer.pvdPath().filename(), "namedCase.pvd") << spelling;
+        const io::Case caseDir(spelling);
+        EXPECT_EQ(caseDir.name(), "namedCase") << spelling;
+        EXPECT_TRUE(caseDir.root().has_filename()) << spelling << ": " << caseDir.root();
+    }
+    io::VTKWriter(".", 0).write(p, 0, 0);
+    fs::current_path(here);
+    EXPECT_TRUE(fs::exists(root / "VTK" / "namedCase.pvd"));
+    EXPECT_TRUE(fs::exists(root / "VTK" / "namedCase_0.vtp"));
+    EXPECT_FALSE(fs::exists(root / "VTK" / ".pvd"));
 }
