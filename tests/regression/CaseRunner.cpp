@@ -37,21 +37,33 @@ std::size_t particlesDiffering(const ParticleSet& a, const ParticleSet& b)
     return differing;
 }
 
+CommandResult serialRun(const fs::path& caseDir)
+{
+    const int status = runApplication(caseDir, "mpsFoam", "", "OMP_NUM_THREADS=1");
+    return {status, readText(caseDir / "log.mpsFoam")};
+}
+
+void runWithRestart(const fs::path& restarted, const std::string& stopTime,
+                    const std::string& endTime, const CaseRun& first, const CaseRun& second)
+{
+    setEntry(restarted / "system" / "controlDict", "endTime", stopTime);
+    ASSERT_EQ(runApplication(restarted, "createParticles"), 0);
+    const CommandResult firstRun = first(restarted);
+    ASSERT_EQ(firstRun.status, 0) << firstRun.output;
+    setEntry(restarted / "system" / "controlDict", "endTime", endTime);
+    const CommandResult secondRun = second(restarted);
+    ASSERT_EQ(secondRun.status, 0) << secondRun.output;
+    EXPECT_NE(secondRun.output.find("Reading particles from time " + stopTime), std::string::npos);
+}
+
 void expectRestartReproduces(const fs::path& straight, const fs::path& restarted,
                              const std::string& stopTime, const std::string& endTime)
 {
-    const std::string oneThread = "OMP_NUM_THREADS=1";
     setEntry(straight / "system" / "controlDict", "endTime", endTime);
     ASSERT_EQ(runApplication(straight, "createParticles"), 0);
-    ASSERT_EQ(runApplication(straight, "mpsFoam", "", oneThread), 0);
-
-    setEntry(restarted / "system" / "controlDict", "endTime", stopTime);
-    ASSERT_EQ(runApplication(restarted, "createParticles"), 0);
-    ASSERT_EQ(runApplication(restarted, "mpsFoam", "", oneThread), 0);
-    setEntry(restarted / "system" / "controlDict", "endTime", endTime);
-    ASSERT_EQ(runApplication(restarted, "mpsFoam", "", oneThread), 0);
-    EXPECT_NE(readText(restarted / "log.mpsFoam").find("Reading particles from time " + stopTime),
-              std::string::npos);
+    ASSERT_EQ(serialRun(straight).status, 0);
+    runWithRestart(restarted, stopTime, endTime);
+    if (::testing::Test::HasFatalFailure()) return;
 
     EXPECT_EQ(particlesDiffering(io::readTimeDirectory(straight, endTime),
                                  io::readTimeDirectory(restarted, endTime)),

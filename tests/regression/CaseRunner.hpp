@@ -6,6 +6,7 @@
 #include "particles/ParticleSet.hpp"
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -63,10 +64,23 @@ struct ProbeSeries
 };
 ProbeSeries readProbes(const std::filesystem::path& file);
 
-/// The numeric rows of a CSV file ('#' comment lines and a header line are skipped).
 /// How many particles differ in position, velocity, pressure or id, bit for bit (all of
 /// them if the sets differ in size).
 std::size_t particlesDiffering(const ParticleSet& a, const ParticleSet& b);
+
+/// One run of mpsFoam on a case directory, to its endTime: exit status and log.
+using CaseRun = std::function<CommandResult(const std::filesystem::path& caseDir)>;
+
+/// build/bin/mpsFoam on one thread, without -parallel; its log appended to log.mpsFoam (the
+/// output returned is that whole file).
+CommandResult serialRun(const std::filesystem::path& caseDir);
+
+/// Runs the prepared copy of a case `restarted` (createParticles run here) to stopTime by
+/// first, then on from there to endTime by second; expects both to succeed and the second to
+/// read its particles from stopTime.
+void runWithRestart(const std::filesystem::path& restarted, const std::string& stopTime,
+                    const std::string& endTime, const CaseRun& first = serialRun,
+                    const CaseRun& second = serialRun);
 
 /// Runs two prepared copies of a case on one thread: `straight` to its endTime, `restarted` to
 /// stopTime, then on from there to endTime; expects the restart to read stopTime and both to
@@ -75,6 +89,7 @@ void expectRestartReproduces(const std::filesystem::path& straight,
                              const std::filesystem::path& restarted, const std::string& stopTime,
                              const std::string& endTime);
 
+/// The numeric rows of a CSV file ('#' comment lines and a header line are skipped).
 std::vector<std::vector<scalar>> readCsv(const std::filesystem::path& file);
 
 /// Linear interpolation of y(x) at x0 from increasing xs (clamped at the ends).

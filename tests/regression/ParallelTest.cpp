@@ -100,6 +100,19 @@ label count(const ParticleSet& p, ParticleType t)
     return static_cast<label>(std::count(p.type.begin(), p.type.end(), t));
 }
 
+/// The coarse Zhou dam break (L0 = 0.02 m, the tutorial's 0.0005 s steps) copied as name, to
+/// endTime, written every writeInterval, its PPE solved by BoomerAMG to 1e-11.
+fs::path coarseDamBreak(const std::string& name, const std::string& endTime,
+                        const std::string& writeInterval)
+{
+    const fs::path caseDir = test::copyTutorial("damBreak", name);
+    test::setEntry(caseDir / "constant" / "particleProperties", "L0", "0.02");
+    test::setEntry(caseDir / "system" / "controlDict", "endTime", endTime);
+    test::setEntry(caseDir / "system" / "controlDict", "writeInterval", writeInterval);
+    useBoomerAMGConverged(caseDir);
+    return caseDir;
+}
+
 /// The (time, file) entries of VTK/<case>.pvd, in order.
 std::vector<std::pair<std::string, std::string>> series(const fs::path& caseDir)
 {
@@ -181,32 +194,21 @@ void expectParaMPSStatesAgree(const fs::path& serial, const fs::path& parallel)
     EXPECT_EQ(states[0], states[1]);
 }
 
-/// Run serial on one rank (no -parallel) and parallel, a copy of it, on two; compare every
-/// written time: |p_1 - p_2| <= tol max|p|, |r_1 - r_2| <= tol L0 with tol = 1e-9. Both solve
-/// the PPE to a relative residual of 1e-11 (pressureSolverTolerance): solved to the comparison
-/// tolerance itself, the two solutions differ by the solver's own error, which is of the order
-/// of its tolerance (the dam break solved to 1e-9 differed by 1.09e-9 of max p at one write,
-/// solved to 1e-5 by 1.2e-5) and would hide a decomposition error of that size.
-void expectOneAndTwoRanksAgree(const fs::path& serial, const fs::path& parallel, scalar L0)
+/// The same times written by both runs, and at each the same particles with
+/// |p_a - p_b| <= 1e-9 max|p| and |r_a - r_b| <= 1e-9 L0 (see expectOneAndTwoRanksAgree).
+void expectAgreeAtEveryWrite(const fs::path& reference, const fs::path& other, scalar L0)
 {
     const scalar tolerance = 1e-9;
     const scalar pressureTolerance = tolerance, positionTolerance = tolerance;
-    ASSERT_EQ(test::runApplication(serial, "createParticles"), 0);
-    ASSERT_EQ(test::runApplication(serial, "mpsFoam", "", "OMP_NUM_THREADS=1"), 0);
-    ASSERT_EQ(test::runApplication(parallel, "createParticles"), 0);
-    const auto run = runParallel(parallel, 2, "mpsFoam");
-    ASSERT_EQ(run.status, 0) << run.output;
-    EXPECT_NE(run.output.find("Particles per rank:"), std::string::npos);
-
-    const auto times = io::Time::listTimes(serial);
-    const auto parallelTimes = io::Time::listTimes(parallel);
-    ASSERT_EQ(times.size(), parallelTimes.size());
+    const auto times = io::Time::listTimes(reference);
+    const auto otherTimes = io::Time::listTimes(other);
+    ASSERT_EQ(times.size(), otherTimes.size());
     ASSERT_GE(times.size(), 3u);
     for (std::size_t k = 0; k < times.size(); ++k)
     {
-        ASSERT_EQ(times[k].name, parallelTimes[k].name);
-        const ParticleSet a = io::readTimeDirectory(serial, times[k].name);
-        const ParticleSet b = io::readTimeDirectory(parallel, times[k].name);
+        ASSERT_EQ(times[k].name, otherTimes[k].name);
+        const ParticleSet a = io::readTimeDirectory(reference, times[k].name);
+        const ParticleSet b = io::readTimeDirectory(other, times[k].name);
         EXPECT_EQ(a.size(), b.size()) << "t = " << times[k].name;
         EXPECT_EQ(count(a, ParticleType::fluid), count(b, ParticleType::fluid))
             << "t = " << times[k].name;
@@ -219,6 +221,26 @@ void expectOneAndTwoRanksAgree(const fs::path& serial, const fs::path& parallel,
                   << d.pressureScale << ", max |dr| " << d.position << " m, max |dv| " << d.velocity
                   << " m/s\n";
     }
+    EXPECT_EQ(io::readTimeState(reference, times.back().name, 0).index,
+              io::readTimeState(other, times.back().name, 0).index);
+}
+
+/// Run serial on one rank (no -parallel) and parallel, a copy of it, on two; compare every
+/// written time: |p_1 - p_2| <= tol max|p|, |r_1 - r_2| <= tol L0 with tol = 1e-9. Both solve
+/// the PPE to a relative residual of 1e-11 (pressureSolverTolerance): solved to the comparison
+/// tolerance itself, the two solutions differ by the solver's own error, which is of the order
+/// of its tolerance (the dam break solved to 1e-9 differed by 1.09e-9 of max p at one write,
+/// solved to 1e-5 by 1.2e-5) and would hide a decomposition error of that size.
+void expectOneAndTwoRanksAgree(const fs::path& serial, const fs::path& parallel, scalar L0)
+{
+    ASSERT_EQ(test::runApplication(serial, "createParticles"), 0);
+    ASSERT_EQ(test::runApplication(serial, "mpsFoam", "", "OMP_NUM_THREADS=1"), 0);
+    ASSERT_EQ(test::runApplication(parallel, "createParticles"), 0);
+    const auto run = runParallel(parallel, 2, "mpsFoam");
+    ASSERT_EQ(run.status, 0) << run.output;
+    EXPECT_NE(run.output.find("Particles per rank:"), std::string::npos);
+
+    expectAgreeAtEveryWrite(serial, parallel, L0);
     expectPiecesHoldTheTimeDirectory(serial, parallel);
 }
 
@@ -244,17 +266,44 @@ TEST(RegressionParallel, damBreakOnOneAndTwoRanksAgree)
 {
     if (!haveMpirun()) GTEST_SKIP() << "no mpirun";
     // the coarse Zhou case: L0 = 0.02 m, the tutorial's 0.0005 s steps: 100 steps to 0.05 s
-    fs::path cases[2];
-    for (int k = 0; k < 2; ++k)
+    const fs::path serial = coarseDamBreak("parallel-damBreak-1", "0.05", "0.01");
+    const fs::path parallel = coarseDamBreak("parallel-damBreak-2", "0.05", "0.01");
+    expectOneAndTwoRanksAgree(serial, parallel, 0.02);
+}
+
+TEST(RegressionParallel, restartOnAnotherRankCountContinuesTheSerialRun)
+{
+    if (!haveMpirun()) GTEST_SKIP() << "no mpirun";
+    // the coarse Zhou case to 0.03 s (60 steps, written every 0.01 s): straight on one rank;
+    // on one rank to 0.01 s and on two from there; on two to 0.01 s and on one from there.
+    // Each restart reads the time directory the other rank count wrote (the serial format)
+    // and must give the straight run to the tolerance of 1 against 2 ranks.
+    const fs::path straight = coarseDamBreak("parallel-restart-straight", "0.03", "0.01");
+    const fs::path serialThenTwo = coarseDamBreak("parallel-restart-1to2", "0.03", "0.01");
+    const fs::path twoThenSerial = coarseDamBreak("parallel-restart-2to1", "0.03", "0.01");
+    const test::CaseRun twoRanks = [](const fs::path& caseDir) {
+        return runParallel(caseDir, 2, "mpsFoam.parallel");
+    };
+    ASSERT_EQ(test::runApplication(straight, "createParticles"), 0);
+    ASSERT_EQ(test::serialRun(straight).status, 0);
+    test::runWithRestart(serialThenTwo, "0.01", "0.03", test::serialRun, twoRanks);
+    test::runWithRestart(twoThenSerial, "0.01", "0.03", twoRanks, test::serialRun);
+    if (HasFatalFailure()) return;
+
+    for (const fs::path& restarted : {serialThenTwo, twoThenSerial})
     {
-        cases[k] =
-            test::copyTutorial("damBreak", k == 0 ? "parallel-damBreak-1" : "parallel-damBreak-2");
-        test::setEntry(cases[k] / "constant" / "particleProperties", "L0", "0.02");
-        test::setEntry(cases[k] / "system" / "controlDict", "endTime", "0.05");
-        test::setEntry(cases[k] / "system" / "controlDict", "writeInterval", "0.01");
-        useBoomerAMGConverged(cases[k]);
+        SCOPED_TRACE(restarted.filename().string());
+        expectAgreeAtEveryWrite(straight, restarted, 0.02);
+        // the VTK series goes on in the other form: .vtp from one rank, .pvtp from two
+        const auto entries = series(restarted);
+        ASSERT_EQ(entries.size(), 4u);
+        for (std::size_t k = 0; k < entries.size(); ++k)
+        {
+            const bool onTwoRanks = (restarted == serialThenTwo) == (k >= 2);
+            EXPECT_TRUE(entries[k].second.ends_with(onTwoRanks ? ".pvtp" : ".vtp"))
+                << entries[k].first << " " << entries[k].second;
+        }
     }
-    expectOneAndTwoRanksAgree(cases[0], cases[1], 0.02);
 }
 
 TEST(RegressionParallel, killedAndRestartedRunReproducesTheUninterruptedOne)
