@@ -83,6 +83,22 @@ fs::path coarseHydrostatic(const std::string& name, const std::string& endTime)
     return caseDir;
 }
 
+fs::path coarseDamBreak3D(const std::string& name, const std::string& endTime,
+                          const std::string& writeInterval)
+{
+    const fs::path caseDir = copyTutorial("damBreak3D", name);
+    setEntry(caseDir / "constant" / "particleProperties", "L0", "0.05");
+    const fs::path regions = caseDir / "system" / "createParticlesDict";
+    setEntry(regions, "tankStart", "0.02");  // 3.22 - 64 L0
+    setEntry(regions, "waterStart", "1.97"); // 3.22 - 25 L0
+    setEntry(regions, "tankHeight", "0.6");
+    const fs::path control = caseDir / "system" / "controlDict";
+    setEntry(control, "endTime", endTime);
+    setEntry(control, "writeInterval", writeInterval);
+    setEntry(control, "maxDeltaT", "0.004");
+    return caseDir;
+}
+
 std::string readText(const fs::path& file)
 {
     std::ifstream in(file, std::ios::binary);

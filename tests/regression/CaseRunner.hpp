@@ -20,6 +20,12 @@ std::filesystem::path copyTutorial(const std::string& tutorial, const std::strin
 /// written every 0.1 s), up to endTime.
 std::filesystem::path coarseHydrostatic(const std::string& name, const std::string& endTime);
 
+/// The damBreak3D tutorial copied as name and coarsened: L0 = 0.05 m (25 x 20 x 11 fluid
+/// particles), the tank's walls cut to 0.6 m, steps of at most 0.004 s, up to endTime, written
+/// every writeInterval.
+std::filesystem::path coarseDamBreak3D(const std::string& name, const std::string& endTime,
+                                       const std::string& writeInterval);
+
 /// Replace the value of the first line "keyword value;" of file (the keyword must exist).
 void setEntry(const std::filesystem::path& file, const std::string& keyword,
               const std::string& value);

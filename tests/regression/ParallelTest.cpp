@@ -271,6 +271,21 @@ TEST(RegressionParallel, damBreakOnOneAndTwoRanksAgree)
     expectOneAndTwoRanksAgree(serial, parallel, 0.02);
 }
 
+TEST(RegressionParallel, damBreak3DOnOneAndTwoRanksAgree)
+{
+    if (!haveMpirun()) GTEST_SKIP() << "no mpirun";
+    // the coarse 3-D dam break with the box (L0 = 0.05 m, 5 500 fluid particles), cut in two
+    // along x by the tutorial's decomposeParDict: 30 steps to 0.1 s, written every 0.05 s
+    fs::path cases[2];
+    for (int k = 0; k < 2; ++k)
+    {
+        cases[k] = test::coarseDamBreak3D(
+            k == 0 ? "parallel-damBreak3D-1" : "parallel-damBreak3D-2", "0.1", "0.05");
+        useBoomerAMGConverged(cases[k]);
+    }
+    expectOneAndTwoRanksAgree(cases[0], cases[1], 0.05);
+}
+
 TEST(RegressionParallel, restartOnAnotherRankCountContinuesTheSerialRun)
 {
     if (!haveMpirun()) GTEST_SKIP() << "no mpirun";

@@ -113,16 +113,7 @@ TEST(RegressionRestart3D, stoppedAndRestartedRunReproducesTheUninterruptedOneBit
 TEST(RegressionDamBreak3D, coarseRunLosesNoParticleAndItsFrontReachesTheBox)
 {
     // L0 = 0.05 m (25 x 20 x 11 fluid particles), the tank's walls cut to 0.6 m, 0.5 s
-    const fs::path caseDir = test::copyTutorial("damBreak3D", "damBreak3D-coarse");
-    test::setEntry(caseDir / "constant" / "particleProperties", "L0", "0.05");
-    const fs::path regions = caseDir / "system" / "createParticlesDict";
-    test::setEntry(regions, "tankStart", "0.02");  // 3.22 - 64 L0
-    test::setEntry(regions, "waterStart", "1.97"); // 3.22 - 25 L0
-    test::setEntry(regions, "tankHeight", "0.6");
-    const fs::path control = caseDir / "system" / "controlDict";
-    test::setEntry(control, "endTime", "0.5");
-    test::setEntry(control, "writeInterval", "0.25");
-    test::setEntry(control, "maxDeltaT", "0.004");
+    const fs::path caseDir = test::coarseDamBreak3D("damBreak3D-coarse", "0.5", "0.25");
     ASSERT_EQ(test::runApplication(caseDir, "createParticles"), 0);
     ASSERT_EQ(test::runApplication(caseDir, "mpsFoam", "", "OMP_NUM_THREADS=1"), 0)
         << "see " << caseDir / "log.mpsFoam";
