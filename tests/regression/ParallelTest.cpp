@@ -4,9 +4,13 @@
 //   one rank (serial, BoomerAMG) and on two: the same particles at every write, fields equal
 //   to 1e-9 (the pressure solved to 1e-11, so that what differs is the decomposition's, not
 //   the solver's own error, which is of the order of its tolerance);
+//   the same for the coarse 3-D dam break with the box over 30 steps;
+//   the -np 2 runs' VTK: a .pvtp per time whose 2 pieces, read by VTK, hold the serial run's
+//   particles with the time directory's p; paraMPS writes the same state for both runs;
 //   a -np 2 run killed (SIGKILL, every rank) and restarted gives the uninterrupted one bit for
 //   bit (the run is cut anew at every write, as a restart cuts it);
-//   bad input: each a clear error and exit status 1.
+//   a restart with another rank count (1 then 2, 2 then 1) gives the straight serial run;
+//   bad input, mpirun without -parallel among it: each a clear error and exit status 1.
 
 #include "CaseRunner.hpp"
 #include "io/FieldIO.hpp"
