@@ -163,14 +163,18 @@ void VTKWriter::writeSerial(const ParticleSet& particles, const std::string& fil
 void VTKWriter::writePiece(const ParticleSet& particles, const std::string& summary,
                            label timeIndex)
 {
-    // the pieces of an earlier run at this index (another rank count) are not this write's
-    const fs::path pieceDirectory = directory_ / baseName(timeIndex);
-    if (comm_.master())
-    {
-        fs::remove_all(pieceDirectory);
-        fs::remove(directory_ / summary);
-    }
-    comm_.barrier();
+    // the pieces of an earlier run at this index (another rank count) are not this write's;
+    // removed before any rank writes (agreeOnErrors: a collective, and a failure to remove
+    // them stops every rank, not only rank 0)
+    parallel::agreeOnErrors(comm_, [&] {
+        if (!comm_.master()) return;
+        std::error_code failed;
+        fs::remove_all(directory_ / baseName(timeIndex), failed);
+        if (!failed) fs::remove(directory_ / summary, failed);
+        if (failed)
+            throw FatalError("cannot remove the earlier pieces of \"" +
+                             (directory_ / summary).string() + "\": " + failed.message());
+    });
 
     // each rank writes piece <rank> as <base>/<base>_<rank>.vtp, then VTK reduces the flags
     // of the pieces written (an empty one is not) to rank 0, which writes the summary naming

@@ -133,7 +133,8 @@ int main(int argc, char* argv[])
         mps::functionObjects::addPostProcessOptions(args);
         if (!args.parse(argc, argv)) return 0;
         // a parallel run: every rank runs this program; rank 0 alone prints the log and
-        // writes (the output is gathered to it in the serial format, docs/parallel.md)
+        // writes the time directories (gathered to it in the serial format), every rank its
+        // piece of the VTK (docs/parallel.md)
         const bool parallel = args.found("parallel");
         // mpirun -np N without -parallel would run N serial copies writing the same files;
         // seen from the launcher's environment, before anything of MPI is started
@@ -178,7 +179,8 @@ int main(int argc, char* argv[])
         const mps::functionObjects::RunInfo run{caseDir, time, solver.kernel()};
         std::optional<mps::functionObjects::FunctionObjectList> functions;
         std::optional<mps::io::VTKWriter> vtk;
-        // rank 0's output set-up can fail where the other ranks' cannot: they fail with it
+        // rank 0's output set-up (or one rank's VTK) can fail where the other ranks' cannot:
+        // they fail with it
         mps::parallel::agreeOnErrors(comm, [&] {
             if (comm.master()) functions.emplace(time.controlDict(), run);
             if (decomposed)
