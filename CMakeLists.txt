@@ -1,6 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-# C: VTK's MPI module links MPI::MPI_C, which FindMPI gives only with C enabled
-project(libMPS VERSION 0.1.0 LANGUAGES C CXX)
+project(libMPS VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -24,6 +23,8 @@ endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+# IOParallelXML: the pieces and .pvtp summary of a decomposed run's output (io/VTKWriter)
+find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOParallelXML)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
@@ -32,10 +33,7 @@ find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
 find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre REQUIRED)
 find_library(HYPRE_LIBRARY HYPRE REQUIRED)
 set(MPI_CXX_SKIP_MPICXX ON)
-find_package(MPI REQUIRED COMPONENTS C CXX)
-# IOParallelXML and ParallelMPI: the pieces and .pvtp summary of a decomposed run's output
-# (after MPI: VTK's MPI module needs MPI::MPI_C)
-find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOParallelXML ParallelMPI)
+find_package(MPI REQUIRED COMPONENTS CXX)
 
 add_subdirectory(libMPS)
 add_subdirectory(applications)

@@ -4,9 +4,10 @@
 
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
+#include <vtkErrorCode.h>
 #include <vtkIntArray.h>
-#include <vtkMPIController.h>
 #include <vtkNew.h>
+#include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -75,6 +76,13 @@ void configure(vtkXMLWriter& writer)
     writer.EncodeAppendedDataOff();
 }
 
+/// Write, and whether it worked: VTK's Write() returns 1 on a full disk too (its error code
+/// says it; seen on a full tmpfs, the pieces and the .vtp cut short).
+bool written(vtkXMLWriter& writer)
+{
+    return writer.Write() == 1 && writer.GetErrorCode() == vtkErrorCode::NoError;
+}
+
 /// The case directory's own name, its canonical path's last component: "-case ." and
 /// "-case dir/" name the directory, not "." or "" (a series VTK/.pvd), and a symbolic link
 /// the directory it points to.
@@ -83,22 +91,68 @@ std::string directoryName(const fs::path& caseRoot)
     return fs::canonical(caseRoot).filename().string();
 }
 
-} // namespace
-
-/// VTK's MPI controller over MPI_COMM_WORLD (the ranks of Communicator::world()), with which
-/// vtkXMLPPolyDataWriter tells rank 0 which pieces were written (an empty piece is not) so
-/// that its summary lists those.
-struct VTKWriter::PieceController
+/// VTK's parallel PolyData writer, its summary listing the pieces that the ranks of a
+/// Communicator report written. VTK's own report is a reduction over its MPI controller that
+/// only the ranks whose piece was written join: a rank whose piece fails returns before it and
+/// leaves the others waiting. Here every rank joins the report once, written, empty or failed
+/// (reportPieces: rank 0 from PrepareSummaryFile, VTK's hook before the summary, or after its
+/// Write if its own piece failed; the others, which write no summary, after their Write).
+class PieceWriter : public vtkXMLPPolyDataWriter
 {
-    PieceController()
+public:
+    static PieceWriter* New();
+    vtkTypeMacro(PieceWriter, vtkXMLPPolyDataWriter);
+
+    /// Write piece comm.rank() of comm.size(); rank 0 also the summary. Every rank throws if
+    /// any rank's piece failed: its own failure, or one saying another rank's.
+    void writeOn(const parallel::Communicator& comm)
     {
-        // once per program (VTK warns on a second Initialize); MPI is already running
-        static bool initialised = false;
-        if (!initialised) controller->Initialize(nullptr, nullptr, 1);
-        initialised = true;
+        comm_ = &comm;
+        reported_ = false;
+        SetNumberOfPieces(comm.size());
+        SetStartPiece(comm.rank());
+        SetEndPiece(comm.rank());
+        SetWriteSummaryFile(comm.master());
+        const bool wrote = written(*this);
+        if (!reported_) reportPieces(wrote);
+        if (!wrote)
+            throw FatalError("VTK could not write \"" + std::string(GetFileName()) + "\" (piece " +
+                             std::to_string(comm.rank()) + (comm.master() ? " or the summary)" : ")"));
+        if (failedElsewhere_)
+            throw FatalError("VTK could not write the piece of another rank of \"" +
+                             std::string(GetFileName()) + "\"");
     }
-    vtkNew<vtkMPIController> controller;
+
+protected:
+    PieceWriter() { SetController(nullptr); }
+
+    void PrepareSummaryFile() override { reportPieces(true); }
+
+private:
+    /// Every rank's (written, failed); on rank 0 the flags of the pieces the summary lists.
+    void reportPieces(bool wrote)
+    {
+        reported_ = true;
+        const int rank = comm_->rank();
+        const std::vector<char> mine{static_cast<char>(wrote && PieceWrittenFlags[rank] != 0),
+                                     static_cast<char>(!wrote)};
+        const std::vector<char> all = comm_->allGather(mine);
+        failedElsewhere_ = false;
+        for (int q = 0; q < comm_->size(); ++q)
+        {
+            // the flags exist once VTK has started this write (not if it failed before)
+            if (PieceWrittenFlags) PieceWrittenFlags[q] = static_cast<unsigned char>(all[2 * q]);
+            failedElsewhere_ = failedElsewhere_ || (q != rank && all[2 * q + 1] != 0);
+        }
+    }
+
+    const parallel::Communicator* comm_ = nullptr;
+    bool reported_ = false;
+    bool failedElsewhere_ = false;
 };
+vtkStandardNewMacro(PieceWriter);
+
+} // namespace
 
 VTKWriter::VTKWriter(const fs::path& caseRoot, scalar startTime)
     : directory_(caseRoot / "VTK"), caseName_(directoryName(caseRoot)),
@@ -121,15 +175,7 @@ VTKWriter::VTKWriter(const fs::path& caseRoot, scalar startTime,
     : VTKWriter(caseRoot, startTime)
 {
     comm_ = comm;
-    pieces_ = std::make_unique<PieceController>();
-    vtkMPIController& controller = *pieces_->controller;
-    if (controller.GetNumberOfProcesses() != comm.size() ||
-        controller.GetLocalProcessId() != comm.rank())
-        throw FatalError("VTK's MPI controller has rank " +
-                         std::to_string(controller.GetLocalProcessId()) + " of " +
-                         std::to_string(controller.GetNumberOfProcesses()) +
-                         ", the run rank " + std::to_string(comm.rank()) + " of " +
-                         std::to_string(comm.size()));
+    pieces_ = true;
 }
 
 VTKWriter::~VTKWriter() = default;
@@ -156,7 +202,7 @@ void VTKWriter::writeSerial(const ParticleSet& particles, const std::string& fil
     writer->SetFileName((directory_ / file).c_str());
     writer->SetInputData(polyData(particles));
     configure(*writer);
-    if (writer->Write() != 1)
+    if (!written(*writer))
         throw FatalError("VTK could not write \"" + (directory_ / file).string() + "\"");
 }
 
@@ -176,22 +222,14 @@ void VTKWriter::writePiece(const ParticleSet& particles, const std::string& summ
                              (directory_ / summary).string() + "\": " + failed.message());
     });
 
-    // each rank writes piece <rank> as <base>/<base>_<rank>.vtp, then VTK reduces the flags
-    // of the pieces written (an empty one is not) to rank 0, which writes the summary naming
-    // them. A rank whose piece fails (a full disk) returns before that reduction and leaves the
-    // others in it: not handled (docs/parallel.md)
-    vtkNew<vtkXMLPPolyDataWriter> writer;
-    writer->SetController(pieces_->controller);
+    // each rank writes piece <rank> as <base>/<base>_<rank>.vtp (none if it is empty); rank 0
+    // the summary naming the pieces written
+    vtkNew<PieceWriter> writer;
     writer->SetFileName((directory_ / summary).c_str());
     writer->SetInputData(polyData(particles));
-    writer->SetNumberOfPieces(comm_.size());
-    writer->SetStartPiece(comm_.rank());
-    writer->SetEndPiece(comm_.rank());
     writer->SetUseSubdirectory(true);
     configure(*writer);
-    if (writer->Write() != 1)
-        throw FatalError("VTK could not write piece " + std::to_string(comm_.rank()) + " of \"" +
-                         (directory_ / summary).string() + "\"");
+    writer->writeOn(comm_);
 }
 
 void VTKWriter::addToCollection(scalar t, const std::string& file)

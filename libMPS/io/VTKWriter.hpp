@@ -8,7 +8,6 @@
 #include "particles/ParticleSet.hpp"
 
 #include <filesystem>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -42,7 +41,6 @@ public:
     const std::filesystem::path& pvdPath() const { return pvd_; }
 
 private:
-    struct PieceController; // VTK's MPI controller, kept out of this header
     void writeSerial(const ParticleSet& particles, const std::string& file) const;
     void writePiece(const ParticleSet& particles, const std::string& summary, label timeIndex);
     void addToCollection(scalar t, const std::string& file);
@@ -59,7 +57,7 @@ private:
     std::filesystem::path pvd_;
     std::vector<Item> items_;
     parallel::Communicator comm_;
-    std::unique_ptr<PieceController> pieces_; ///< null: one process writes everything
+    bool pieces_ = false; ///< false: one process writes everything
 };
 
 } // namespace mps::io

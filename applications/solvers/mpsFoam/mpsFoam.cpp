@@ -96,8 +96,8 @@ void writeTimeDirectory(mps::io::Time& time, const mps::ParticleSet& all, bool w
 }
 
 /// The VTK file of this time: one .vtp in a serial run; in a parallel one every rank writes
-/// the particles it owns as a piece of a .pvtp (together: VTK's writer gathers which pieces
-/// were written), so that ParaView opens the time as one dataset.
+/// the particles it owns as a piece of a .pvtp (together: rank 0 gathers which pieces were
+/// written for the summary), so that ParaView opens the time as one dataset.
 void writeVTK(mps::io::VTKWriter& vtk, const mps::io::Time& time, const mps::ParticleSet& owned,
               const mps::parallel::Communicator& comm)
 {
