@@ -178,8 +178,6 @@ VTKWriter::VTKWriter(const fs::path& caseRoot, scalar startTime,
     pieces_ = true;
 }
 
-VTKWriter::~VTKWriter() = default;
-
 void VTKWriter::write(const ParticleSet& particles, scalar t, label timeIndex)
 {
     if (pieces_)

@@ -27,8 +27,7 @@ public:
     /// the summary and the .pvd. Constructed, and write() called, on every rank together.
     VTKWriter(const std::filesystem::path& caseRoot, scalar startTime,
               const parallel::Communicator& comm);
-    ~VTKWriter();
-    VTKWriter(const VTKWriter&) = delete;
+    VTKWriter(const VTKWriter&) = delete; ///< one writer per series
     VTKWriter& operator=(const VTKWriter&) = delete;
 
     /// Write the particles at time t (in pieces: this rank's); inactive particles are left out.
