@@ -35,6 +35,7 @@ mps_unit_test(testWallPressure unit/boundaries/WallPressureTest.cpp)
 mps_unit_test(testPressureSensor unit/functionObjects/PressureSensorTest.cpp)
 mps_unit_test(testWeaklyCompressible unit/pressure/WeaklyCompressibleTest.cpp)
 mps_unit_test(testDecomposition unit/parallel/DecompositionTest.cpp)
+mps_unit_test(testLaunchedRanks unit/parallel/LaunchedRanksTest.cpp)
 
 # The particle exchange on two ranks: mpirun -np 2 (as root too), through runMPI.sh, which
 # exits 77 (ctest: skipped, not failed) where there is no mpirun
@@ -63,7 +64,9 @@ add_executable(testTutorials regression/TutorialTest.cpp regression/BadInputTest
                              regression/ParaMPSTest.cpp regression/ThreeDimensionsTest.cpp
                              regression/ParallelTest.cpp
                              regression/CaseRunner.cpp regression/main.cpp)
-target_link_libraries(testTutorials PRIVATE MPS GTest::gtest)
+# VTK: the parallel test reads the .pvtp pieces with VTK's reader
+target_link_libraries(testTutorials PRIVATE MPS GTest::gtest ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS testTutorials MODULES ${VTK_LIBRARIES})
 target_compile_definitions(testTutorials PRIVATE
     MPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" MPS_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
     MPS_TEST_TMP="${CMAKE_BINARY_DIR}/testTmp")

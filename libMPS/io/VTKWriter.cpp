@@ -4,11 +4,15 @@
 
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
+#include <vtkErrorCode.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
+#include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkXMLPPolyDataWriter.h>
 #include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
@@ -22,23 +26,10 @@ namespace mps::io {
 
 namespace fs = std::filesystem;
 
-VTKWriter::VTKWriter(const fs::path& caseRoot, scalar startTime)
-    : directory_(caseRoot / "VTK"), caseName_(caseRoot.filename().string()),
-      pvd_(directory_ / (caseName_ + ".pvd"))
-{
-    fs::create_directories(directory_);
-    std::ifstream in(pvd_);
-    const std::regex dataSet(R"re(timestep="([^"]+)"[^>]*file="([^"]+)")re");
-    for (std::string line; std::getline(in, line);)
-    {
-        std::smatch m;
-        if (!std::regex_search(line, m, dataSet)) continue;
-        const scalar t = std::stod(m[1]);
-        if (t <= startTime * (1 + 1e-12) + 1e-15) items_.push_back({t, m[2]});
-    }
-}
+namespace {
 
-void VTKWriter::write(const ParticleSet& particles, scalar t, label timeIndex)
+/// The active particles as vertices with the point arrays p, U, n, type, id, freeSurface.
+vtkSmartPointer<vtkPolyData> polyData(const ParticleSet& particles)
 {
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();
@@ -69,22 +60,178 @@ void VTKWriter::write(const ParticleSet& particles, scalar t, label timeIndex)
         surface->InsertNextValue(particles.freeSurface[i]);
     }
 
-    vtkNew<vtkPolyData> data;
+    auto data = vtkSmartPointer<vtkPolyData>::New();
     data->SetPoints(points);
     data->SetVerts(vertices);
     for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{
              pressure, velocity, numberDensity, type, id, surface})
         data->GetPointData()->AddArray(a);
+    return data;
+}
 
-    const std::string file = fileName(timeIndex);
+/// Binary, appended raw: the smallest files and the fastest to read.
+void configure(vtkXMLWriter& writer)
+{
+    writer.SetDataModeToAppended();
+    writer.EncodeAppendedDataOff();
+}
+
+/// Write, and whether it worked: VTK's Write() returns 1 on a full disk too (its error code
+/// says it; seen on a full tmpfs, the pieces and the .vtp cut short).
+bool written(vtkXMLWriter& writer)
+{
+    return writer.Write() == 1 && writer.GetErrorCode() == vtkErrorCode::NoError;
+}
+
+/// The case directory's own name, its canonical path's last component: "-case ." and
+/// "-case dir/" name the directory, not "." or "" (a series VTK/.pvd), and a symbolic link
+/// the directory it points to.
+std::string directoryName(const fs::path& caseRoot)
+{
+    return fs::canonical(caseRoot).filename().string();
+}
+
+/// VTK's parallel PolyData writer, its summary listing the pieces that the ranks of a
+/// Communicator report written. VTK's own report is a reduction over its MPI controller that
+/// only the ranks whose piece was written join: a rank whose piece fails returns before it and
+/// leaves the others waiting. Here every rank joins the report once, written, empty or failed
+/// (reportPieces: rank 0 from PrepareSummaryFile, VTK's hook before the summary, or after its
+/// Write if its own piece failed; the others, which write no summary, after their Write).
+class PieceWriter : public vtkXMLPPolyDataWriter
+{
+public:
+    static PieceWriter* New();
+    vtkTypeMacro(PieceWriter, vtkXMLPPolyDataWriter);
+
+    /// Write piece comm.rank() of comm.size(); rank 0 also the summary. Every rank throws if
+    /// any rank's piece failed: its own failure, or one saying another rank's.
+    void writeOn(const parallel::Communicator& comm)
+    {
+        comm_ = &comm;
+        reported_ = false;
+        SetNumberOfPieces(comm.size());
+        SetStartPiece(comm.rank());
+        SetEndPiece(comm.rank());
+        SetWriteSummaryFile(comm.master());
+        const bool wrote = written(*this);
+        if (!reported_) reportPieces(wrote);
+        if (!wrote)
+            throw FatalError("VTK could not write \"" + std::string(GetFileName()) + "\" (piece " +
+                             std::to_string(comm.rank()) + (comm.master() ? " or the summary)" : ")"));
+        if (failedElsewhere_)
+            throw FatalError("VTK could not write the piece of another rank of \"" +
+                             std::string(GetFileName()) + "\"");
+    }
+
+protected:
+    PieceWriter() { SetController(nullptr); }
+
+    void PrepareSummaryFile() override { reportPieces(true); }
+
+private:
+    /// Every rank's (written, failed); on rank 0 the flags of the pieces the summary lists.
+    void reportPieces(bool wrote)
+    {
+        reported_ = true;
+        const int rank = comm_->rank();
+        const std::vector<char> mine{static_cast<char>(wrote && PieceWrittenFlags[rank] != 0),
+                                     static_cast<char>(!wrote)};
+        const std::vector<char> all = comm_->allGather(mine);
+        failedElsewhere_ = false;
+        for (int q = 0; q < comm_->size(); ++q)
+        {
+            // the flags exist once VTK has started this write (not if it failed before)
+            if (PieceWrittenFlags) PieceWrittenFlags[q] = static_cast<unsigned char>(all[2 * q]);
+            failedElsewhere_ = failedElsewhere_ || (q != rank && all[2 * q + 1] != 0);
+        }
+    }
+
+    const parallel::Communicator* comm_ = nullptr;
+    bool reported_ = false;
+    bool failedElsewhere_ = false;
+};
+vtkStandardNewMacro(PieceWriter);
+
+} // namespace
+
+VTKWriter::VTKWriter(const fs::path& caseRoot, scalar startTime)
+    : directory_(caseRoot / "VTK"), caseName_(directoryName(caseRoot)),
+      pvd_(directory_ / (caseName_ + ".pvd"))
+{
+    fs::create_directories(directory_);
+    std::ifstream in(pvd_);
+    const std::regex dataSet(R"re(timestep="([^"]+)"[^>]*file="([^"]+)")re");
+    for (std::string line; std::getline(in, line);)
+    {
+        std::smatch m;
+        if (!std::regex_search(line, m, dataSet)) continue;
+        const scalar t = std::stod(m[1]);
+        if (t <= startTime * (1 + 1e-12) + 1e-15) items_.push_back({t, m[2]});
+    }
+}
+
+VTKWriter::VTKWriter(const fs::path& caseRoot, scalar startTime,
+                     const parallel::Communicator& comm)
+    : VTKWriter(caseRoot, startTime)
+{
+    comm_ = comm;
+    pieces_ = true;
+}
+
+void VTKWriter::write(const ParticleSet& particles, scalar t, label timeIndex)
+{
+    if (pieces_)
+    {
+        const std::string summary = baseName(timeIndex) + ".pvtp";
+        writePiece(particles, summary, timeIndex);
+        if (comm_.master()) addToCollection(t, summary);
+    }
+    else
+    {
+        const std::string file = baseName(timeIndex) + ".vtp";
+        writeSerial(particles, file);
+        addToCollection(t, file);
+    }
+}
+
+void VTKWriter::writeSerial(const ParticleSet& particles, const std::string& file) const
+{
     vtkNew<vtkXMLPolyDataWriter> writer;
     writer->SetFileName((directory_ / file).c_str());
-    writer->SetInputData(data);
-    writer->SetDataModeToAppended();
-    writer->EncodeAppendedDataOff();
-    if (writer->Write() != 1)
+    writer->SetInputData(polyData(particles));
+    configure(*writer);
+    if (!written(*writer))
         throw FatalError("VTK could not write \"" + (directory_ / file).string() + "\"");
+}
 
+void VTKWriter::writePiece(const ParticleSet& particles, const std::string& summary,
+                           label timeIndex)
+{
+    // the pieces of an earlier run at this index (another rank count) are not this write's;
+    // removed before any rank writes (agreeOnErrors: a collective, and a failure to remove
+    // them stops every rank, not only rank 0)
+    parallel::agreeOnErrors(comm_, [&] {
+        if (!comm_.master()) return;
+        std::error_code failed;
+        fs::remove_all(directory_ / baseName(timeIndex), failed);
+        if (!failed) fs::remove(directory_ / summary, failed);
+        if (failed)
+            throw FatalError("cannot remove the earlier pieces of \"" +
+                             (directory_ / summary).string() + "\": " + failed.message());
+    });
+
+    // each rank writes piece <rank> as <base>/<base>_<rank>.vtp (none if it is empty); rank 0
+    // the summary naming the pieces written
+    vtkNew<PieceWriter> writer;
+    writer->SetFileName((directory_ / summary).c_str());
+    writer->SetInputData(polyData(particles));
+    writer->SetUseSubdirectory(true);
+    configure(*writer);
+    writer->writeOn(comm_);
+}
+
+void VTKWriter::addToCollection(scalar t, const std::string& file)
+{
     std::erase_if(items_, [&](const Item& item) {
         return std::abs(item.time - t) <= 1e-12 * std::max(1.0, std::abs(t)) || item.file == file;
     });
@@ -112,14 +259,15 @@ void VTKWriter::writeCollection() const
     fs::rename(tmp, pvd_);
 }
 
-std::string VTKWriter::fileName(label timeIndex) const
+std::string VTKWriter::baseName(label timeIndex) const
 {
-    return caseName_ + "_" + std::to_string(timeIndex) + ".vtp";
+    return caseName_ + "_" + std::to_string(timeIndex);
 }
 
 bool VTKWriter::exists(label timeIndex) const
 {
-    return std::filesystem::exists(directory_ / fileName(timeIndex));
+    return fs::exists(directory_ / (baseName(timeIndex) + ".vtp")) ||
+           fs::exists(directory_ / (baseName(timeIndex) + ".pvtp"));
 }
 
 } // namespace mps::io

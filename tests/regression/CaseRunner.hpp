@@ -6,6 +6,7 @@
 #include "particles/ParticleSet.hpp"
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,12 @@ std::filesystem::path copyTutorial(const std::string& tutorial, const std::strin
 /// The hydrostatic tutorial copied as name and coarsened (L0 = 0.02 m, fixed 0.002 s steps,
 /// written every 0.1 s), up to endTime.
 std::filesystem::path coarseHydrostatic(const std::string& name, const std::string& endTime);
+
+/// The damBreak3D tutorial copied as name and coarsened: L0 = 0.05 m (25 x 20 x 11 fluid
+/// particles), the tank's walls cut to 0.6 m, steps of at most 0.004 s, up to endTime, written
+/// every writeInterval.
+std::filesystem::path coarseDamBreak3D(const std::string& name, const std::string& endTime,
+                                       const std::string& writeInterval);
 
 /// Replace the value of the first line "keyword value;" of file (the keyword must exist).
 void setEntry(const std::filesystem::path& file, const std::string& keyword,
@@ -63,10 +70,23 @@ struct ProbeSeries
 };
 ProbeSeries readProbes(const std::filesystem::path& file);
 
-/// The numeric rows of a CSV file ('#' comment lines and a header line are skipped).
 /// How many particles differ in position, velocity, pressure or id, bit for bit (all of
 /// them if the sets differ in size).
 std::size_t particlesDiffering(const ParticleSet& a, const ParticleSet& b);
+
+/// One run of mpsFoam on a case directory, to its endTime: exit status and log.
+using CaseRun = std::function<CommandResult(const std::filesystem::path& caseDir)>;
+
+/// build/bin/mpsFoam on one thread, without -parallel; its log appended to log.mpsFoam (the
+/// output returned is that whole file).
+CommandResult serialRun(const std::filesystem::path& caseDir);
+
+/// Runs the prepared copy of a case `restarted` (createParticles run here) to stopTime by
+/// first, then on from there to endTime by second; expects both to succeed and the second to
+/// read its particles from stopTime.
+void runWithRestart(const std::filesystem::path& restarted, const std::string& stopTime,
+                    const std::string& endTime, const CaseRun& first = serialRun,
+                    const CaseRun& second = serialRun);
 
 /// Runs two prepared copies of a case on one thread: `straight` to its endTime, `restarted` to
 /// stopTime, then on from there to endTime; expects the restart to read stopTime and both to
@@ -75,6 +95,7 @@ void expectRestartReproduces(const std::filesystem::path& straight,
                              const std::filesystem::path& restarted, const std::string& stopTime,
                              const std::string& endTime);
 
+/// The numeric rows of a CSV file ('#' comment lines and a header line are skipped).
 std::vector<std::vector<scalar>> readCsv(const std::filesystem::path& file);
 
 /// Linear interpolation of y(x) at x0 from increasing xs (clamped at the ends).

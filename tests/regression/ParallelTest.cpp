@@ -6,9 +6,13 @@
 //   the solver's own error, which is of the order of its tolerance); the function objects'
 //   rows (postProcessing/), which two ranks reduce from their partial results, the serial
 //   rows within the same tolerance;
+//   the same for the coarse 3-D dam break with the box over 30 steps;
+//   the -np 2 runs' VTK: a .pvtp per time whose 2 pieces, read by VTK, hold the serial run's
+//   particles with the time directory's p; paraMPS writes the same state for both runs;
 //   a -np 2 run killed (SIGKILL, every rank) and restarted gives the uninterrupted one bit for
 //   bit (the run is cut anew at every write, as a restart cuts it);
-//   bad input: each a clear error and exit status 1.
+//   a restart with another rank count (1 then 2, 2 then 1) gives the straight serial run;
+//   bad input, mpirun without -parallel among it: each a clear error and exit status 1.
 
 #include "CaseRunner.hpp"
 #include "io/FieldIO.hpp"
@@ -17,11 +21,18 @@
 
 #include <gtest/gtest.h>
 
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPPolyDataReader.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <sstream>
 
 using namespace mps;
@@ -97,13 +108,100 @@ label count(const ParticleSet& p, ParticleType t)
     return static_cast<label>(std::count(p.type.begin(), p.type.end(), t));
 }
 
-/// Run serial on one rank (no -parallel) and parallel, a copy of it, on two; compare every
-/// written time: |p_1 - p_2| <= tol max|p|, |r_1 - r_2| <= tol L0 with tol = 1e-9. Both solve
-/// the PPE to a relative residual of 1e-11 (pressureSolverTolerance): solved to the comparison
-/// tolerance itself, the two solutions differ by the solver's own error, which is of the order
-/// of its tolerance (the dam break solved to 1e-9 differed by 1.09e-9 of max p at one write,
-/// solved to 1e-5 by 1.2e-5) and would hide a decomposition error of that size. Then the
-/// function objects' rows, by expectFunctionObjectsAgree with the same tolerance.
+/// The coarse Zhou dam break (L0 = 0.02 m, the tutorial's 0.0005 s steps) copied as name, to
+/// endTime, written every writeInterval, its PPE solved by BoomerAMG to 1e-11.
+fs::path coarseDamBreak(const std::string& name, const std::string& endTime,
+                        const std::string& writeInterval)
+{
+    const fs::path caseDir = test::copyTutorial("damBreak", name);
+    test::setEntry(caseDir / "constant" / "particleProperties", "L0", "0.02");
+    test::setEntry(caseDir / "system" / "controlDict", "endTime", endTime);
+    test::setEntry(caseDir / "system" / "controlDict", "writeInterval", writeInterval);
+    useBoomerAMGConverged(caseDir);
+    return caseDir;
+}
+
+/// The (time, file) entries of VTK/<case>.pvd, in order.
+std::vector<std::pair<std::string, std::string>> series(const fs::path& caseDir)
+{
+    const std::string text =
+        test::readText(caseDir / "VTK" / (caseDir.filename().string() + ".pvd"));
+    const std::regex item(R"re(<DataSet timestep="([^"]+)"[^>]*file="([^"]+)")re");
+    std::vector<std::pair<std::string, std::string>> entries;
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), item);
+         it != std::sregex_iterator(); ++it)
+        entries.emplace_back((*it)[1].str(), (*it)[2].str());
+    return entries;
+}
+
+/// The VTK output of a -np 2 run: its .pvd names a .pvtp at every time (the serial run's a
+/// .vtp); the last, read by VTK's vtkXMLPPolyDataReader, has 2 pieces holding the serial run's
+/// active particles at that time, each once, and their p is the parallel run's time directory's
+/// by id, bit for bit (both binary doubles).
+void expectPiecesHoldTheTimeDirectory(const fs::path& serial, const fs::path& parallel)
+{
+    const auto serialSeries = series(serial);
+    const auto parallelSeries = series(parallel);
+    ASSERT_EQ(serialSeries.size(), parallelSeries.size());
+    for (std::size_t k = 0; k < serialSeries.size(); ++k)
+    {
+        EXPECT_TRUE(serialSeries[k].second.ends_with(".vtp")) << serialSeries[k].second;
+        EXPECT_TRUE(parallelSeries[k].second.ends_with(".pvtp")) << parallelSeries[k].second;
+    }
+    const std::string last = io::Time::listTimes(parallel).back().name;
+    ASSERT_EQ(std::stod(parallelSeries.back().first), std::stod(last));
+
+    vtkNew<vtkXMLPPolyDataReader> reader;
+    reader->SetFileName((parallel / "VTK" / parallelSeries.back().second).c_str());
+    reader->Update();
+    EXPECT_EQ(reader->GetNumberOfPieces(), 2);
+    vtkPolyData* data = reader->GetOutput();
+    const ParticleSet written = io::readTimeDirectory(parallel, last);
+    const ParticleSet serialWritten = io::readTimeDirectory(serial, last);
+    const auto active = static_cast<vtkIdType>(
+        serialWritten.size() - static_cast<std::size_t>(count(serialWritten, ParticleType::inactive)));
+    ASSERT_EQ(data->GetNumberOfPoints(), active);
+    vtkDataArray* id = data->GetPointData()->GetArray("id");
+    vtkDataArray* p = data->GetPointData()->GetArray("p");
+    ASSERT_NE(id, nullptr);
+    ASSERT_NE(p, nullptr);
+    std::map<label, scalar> pressureOf;
+    for (std::size_t i = 0; i < written.size(); ++i)
+        pressureOf[written.id[i]] = written.pressure[i];
+    std::map<label, int> seen;
+    std::size_t differing = 0;
+    for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
+    {
+        const auto particle = static_cast<label>(id->GetTuple1(i));
+        ++seen[particle];
+        const auto found = pressureOf.find(particle);
+        differing += found == pressureOf.end() || found->second != p->GetTuple1(i);
+    }
+    EXPECT_EQ(seen.size(), static_cast<std::size_t>(active)) << "a particle in two pieces";
+    EXPECT_EQ(differing, 0u) << "of " << active << " particles at t = " << last;
+}
+
+/// paraMPS reads a series of .pvtp pieces as one of .vtp files: the state it writes for the
+/// -np 2 run is the serial run's (the same colour range, from the largest p of the first time
+/// over the pieces, and the same camera, from the bounds of every piece), case names aside.
+void expectParaMPSStatesAgree(const fs::path& serial, const fs::path& parallel)
+{
+    std::string states[2];
+    const fs::path cases[2] = {serial, parallel};
+    for (int k = 0; k < 2; ++k)
+    {
+        const auto run = test::runCommand(
+            test::quoted(fs::path(MPS_SOURCE_DIR) / "bin" / "paraMPS") + " -stateOnly -case " +
+                test::quoted(cases[k]),
+            cases[k] / "log.paraMPS");
+        ASSERT_EQ(run.status, 0) << run.output;
+        states[k] = std::regex_replace(
+            test::readText(cases[k] / (cases[k].filename().string() + ".pvsm")),
+            std::regex(cases[k].filename().string()), "CASE");
+    }
+    EXPECT_EQ(states[0], states[1]);
+}
+
 /// The comment lines ('#') of a function object's output file.
 std::vector<std::string> headerLines(const fs::path& file)
 {
@@ -184,43 +282,6 @@ void expectFunctionObjectsAgree(const fs::path& serial, const fs::path& parallel
     EXPECT_GT(files, 0u);
 }
 
-void expectOneAndTwoRanksAgree(const fs::path& serial, const fs::path& parallel, scalar L0)
-{
-    const scalar tolerance = 1e-9;
-    const scalar pressureTolerance = tolerance, positionTolerance = tolerance;
-    ASSERT_EQ(test::runApplication(serial, "createParticles"), 0);
-    ASSERT_EQ(test::runApplication(serial, "mpsFoam", "", "OMP_NUM_THREADS=1"), 0);
-    ASSERT_EQ(test::runApplication(parallel, "createParticles"), 0);
-    const auto run = runParallel(parallel, 2, "mpsFoam");
-    ASSERT_EQ(run.status, 0) << run.output;
-    EXPECT_NE(run.output.find("Particles per rank:"), std::string::npos);
-
-    const auto times = io::Time::listTimes(serial);
-    const auto parallelTimes = io::Time::listTimes(parallel);
-    ASSERT_EQ(times.size(), parallelTimes.size());
-    ASSERT_GE(times.size(), 3u);
-    scalar pressureScale = 0;
-    for (std::size_t k = 0; k < times.size(); ++k)
-    {
-        ASSERT_EQ(times[k].name, parallelTimes[k].name);
-        const ParticleSet a = io::readTimeDirectory(serial, times[k].name);
-        const ParticleSet b = io::readTimeDirectory(parallel, times[k].name);
-        EXPECT_EQ(a.size(), b.size()) << "t = " << times[k].name;
-        EXPECT_EQ(count(a, ParticleType::fluid), count(b, ParticleType::fluid))
-            << "t = " << times[k].name;
-        const Difference d = compare(a, b);
-        EXPECT_EQ(d.missing, 0u) << "t = " << times[k].name;
-        EXPECT_LE(d.pressure, pressureTolerance * d.pressureScale)
-            << "t = " << times[k].name << ": max |p| " << d.pressureScale;
-        EXPECT_LE(d.position, positionTolerance * L0) << "t = " << times[k].name;
-        std::cout << "t = " << times[k].name << ": max |dp| " << d.pressure << " Pa of "
-                  << d.pressureScale << ", max |dr| " << d.position << " m, max |dv| " << d.velocity
-                  << " m/s\n";
-        pressureScale = std::max(pressureScale, d.pressureScale);
-    }
-    expectFunctionObjectsAgree(serial, parallel, L0, pressureScale, tolerance);
-}
-
 /// To the dam break's function objects (its wall probes, sensors and gauges are dry in the
 /// first 100 steps; its surge front is not), ones in the water that some rank boundary cuts
 /// wherever the cut at equal particle counts falls: probes (p and U) along x every 0.04 m,
@@ -245,6 +306,63 @@ void addAcrossTheCut(const fs::path& controlDict)
     std::ofstream(controlDict, std::ios::binary) << text;
 }
 
+/// The same times written by both runs, and at each the same particles with
+/// |p_a - p_b| <= 1e-9 max|p| and |r_a - r_b| <= 1e-9 L0 (see expectOneAndTwoRanksAgree).
+/// largestPressure, if given, receives the largest |p| of the reference's writes.
+void expectAgreeAtEveryWrite(const fs::path& reference, const fs::path& other, scalar L0,
+                             scalar* largestPressure = nullptr)
+{
+    const scalar tolerance = 1e-9;
+    const scalar pressureTolerance = tolerance, positionTolerance = tolerance;
+    const auto times = io::Time::listTimes(reference);
+    const auto otherTimes = io::Time::listTimes(other);
+    ASSERT_EQ(times.size(), otherTimes.size());
+    ASSERT_GE(times.size(), 3u);
+    for (std::size_t k = 0; k < times.size(); ++k)
+    {
+        ASSERT_EQ(times[k].name, otherTimes[k].name);
+        const ParticleSet a = io::readTimeDirectory(reference, times[k].name);
+        const ParticleSet b = io::readTimeDirectory(other, times[k].name);
+        EXPECT_EQ(a.size(), b.size()) << "t = " << times[k].name;
+        EXPECT_EQ(count(a, ParticleType::fluid), count(b, ParticleType::fluid))
+            << "t = " << times[k].name;
+        const Difference d = compare(a, b);
+        if (largestPressure) *largestPressure = std::max(*largestPressure, d.pressureScale);
+        EXPECT_EQ(d.missing, 0u) << "t = " << times[k].name;
+        EXPECT_LE(d.pressure, pressureTolerance * d.pressureScale)
+            << "t = " << times[k].name << ": max |p| " << d.pressureScale;
+        EXPECT_LE(d.position, positionTolerance * L0) << "t = " << times[k].name;
+        std::cout << "t = " << times[k].name << ": max |dp| " << d.pressure << " Pa of "
+                  << d.pressureScale << ", max |dr| " << d.position << " m, max |dv| " << d.velocity
+                  << " m/s\n";
+    }
+    EXPECT_EQ(io::readTimeState(reference, times.back().name, 0).index,
+              io::readTimeState(other, times.back().name, 0).index);
+}
+
+/// Run serial on one rank (no -parallel) and parallel, a copy of it, on two; compare every
+/// written time: |p_1 - p_2| <= tol max|p|, |r_1 - r_2| <= tol L0 with tol = 1e-9. Both solve
+/// the PPE to a relative residual of 1e-11 (pressureSolverTolerance): solved to the comparison
+/// tolerance itself, the two solutions differ by the solver's own error, which is of the order
+/// of its tolerance (the dam break solved to 1e-9 differed by 1.09e-9 of max p at one write,
+/// solved to 1e-5 by 1.2e-5) and would hide a decomposition error of that size. Then the
+/// VTK pieces, and the function objects' rows by expectFunctionObjectsAgree with the same
+/// tolerance.
+void expectOneAndTwoRanksAgree(const fs::path& serial, const fs::path& parallel, scalar L0)
+{
+    ASSERT_EQ(test::runApplication(serial, "createParticles"), 0);
+    ASSERT_EQ(test::runApplication(serial, "mpsFoam", "", "OMP_NUM_THREADS=1"), 0);
+    ASSERT_EQ(test::runApplication(parallel, "createParticles"), 0);
+    const auto run = runParallel(parallel, 2, "mpsFoam");
+    ASSERT_EQ(run.status, 0) << run.output;
+    EXPECT_NE(run.output.find("Particles per rank:"), std::string::npos);
+
+    scalar pressureScale = 0;
+    expectAgreeAtEveryWrite(serial, parallel, L0, &pressureScale);
+    expectPiecesHoldTheTimeDirectory(serial, parallel);
+    expectFunctionObjectsAgree(serial, parallel, L0, pressureScale, 1e-9);
+}
+
 } // namespace
 
 TEST(RegressionParallel, hydrostaticOnOneAndTwoRanksAgree)
@@ -260,24 +378,68 @@ TEST(RegressionParallel, hydrostaticOnOneAndTwoRanksAgree)
         useBoomerAMGConverged(cases[k]);
     }
     expectOneAndTwoRanksAgree(cases[0], cases[1], 0.02);
+    expectParaMPSStatesAgree(cases[0], cases[1]);
 }
 
 TEST(RegressionParallel, damBreakOnOneAndTwoRanksAgree)
 {
     if (!haveMpirun()) GTEST_SKIP() << "no mpirun";
     // the coarse Zhou case: L0 = 0.02 m, the tutorial's 0.0005 s steps: 100 steps to 0.05 s
+    const fs::path serial = coarseDamBreak("parallel-damBreak-1", "0.05", "0.01");
+    const fs::path parallel = coarseDamBreak("parallel-damBreak-2", "0.05", "0.01");
+    addAcrossTheCut(serial / "system" / "controlDict");
+    addAcrossTheCut(parallel / "system" / "controlDict");
+    expectOneAndTwoRanksAgree(serial, parallel, 0.02);
+}
+
+TEST(RegressionParallel, damBreak3DOnOneAndTwoRanksAgree)
+{
+    if (!haveMpirun()) GTEST_SKIP() << "no mpirun";
+    // the coarse 3-D dam break with the box (L0 = 0.05 m, 5 500 fluid particles), cut in two
+    // along x by the tutorial's decomposeParDict: 30 steps to 0.1 s, written every 0.05 s
     fs::path cases[2];
     for (int k = 0; k < 2; ++k)
     {
-        cases[k] =
-            test::copyTutorial("damBreak", k == 0 ? "parallel-damBreak-1" : "parallel-damBreak-2");
-        test::setEntry(cases[k] / "constant" / "particleProperties", "L0", "0.02");
-        test::setEntry(cases[k] / "system" / "controlDict", "endTime", "0.05");
-        test::setEntry(cases[k] / "system" / "controlDict", "writeInterval", "0.01");
-        addAcrossTheCut(cases[k] / "system" / "controlDict");
+        cases[k] = test::coarseDamBreak3D(
+            k == 0 ? "parallel-damBreak3D-1" : "parallel-damBreak3D-2", "0.1", "0.05");
         useBoomerAMGConverged(cases[k]);
     }
-    expectOneAndTwoRanksAgree(cases[0], cases[1], 0.02);
+    expectOneAndTwoRanksAgree(cases[0], cases[1], 0.05);
+}
+
+TEST(RegressionParallel, restartOnAnotherRankCountContinuesTheSerialRun)
+{
+    if (!haveMpirun()) GTEST_SKIP() << "no mpirun";
+    // the coarse Zhou case to 0.03 s (60 steps, written every 0.01 s): straight on one rank;
+    // on one rank to 0.01 s and on two from there; on two to 0.01 s and on one from there.
+    // Each restart reads the time directory the other rank count wrote (the serial format)
+    // and must give the straight run to the tolerance of 1 against 2 ranks.
+    const fs::path straight = coarseDamBreak("parallel-restart-straight", "0.03", "0.01");
+    const fs::path serialThenTwo = coarseDamBreak("parallel-restart-1to2", "0.03", "0.01");
+    const fs::path twoThenSerial = coarseDamBreak("parallel-restart-2to1", "0.03", "0.01");
+    const test::CaseRun twoRanks = [](const fs::path& caseDir) {
+        return runParallel(caseDir, 2, "mpsFoam.parallel");
+    };
+    ASSERT_EQ(test::runApplication(straight, "createParticles"), 0);
+    ASSERT_EQ(test::serialRun(straight).status, 0);
+    test::runWithRestart(serialThenTwo, "0.01", "0.03", test::serialRun, twoRanks);
+    test::runWithRestart(twoThenSerial, "0.01", "0.03", twoRanks, test::serialRun);
+    if (HasFatalFailure()) return;
+
+    for (const fs::path& restarted : {serialThenTwo, twoThenSerial})
+    {
+        SCOPED_TRACE(restarted.filename().string());
+        expectAgreeAtEveryWrite(straight, restarted, 0.02);
+        // the VTK series goes on in the other form: .vtp from one rank, .pvtp from two
+        const auto entries = series(restarted);
+        ASSERT_EQ(entries.size(), 4u);
+        for (std::size_t k = 0; k < entries.size(); ++k)
+        {
+            const bool onTwoRanks = (restarted == serialThenTwo) == (k >= 2);
+            EXPECT_TRUE(entries[k].second.ends_with(onTwoRanks ? ".pvtp" : ".vtp"))
+                << entries[k].first << " " << entries[k].second;
+        }
+    }
 }
 
 TEST(RegressionParallel, killedAndRestartedRunReproducesTheUninterruptedOne)
@@ -370,4 +532,20 @@ TEST(RegressionParallel, badInputIsOneClearErrorAndExitStatusOne)
     test::setEntry(caseDir / "system" / "mpsSolution", "solver", "PCG");
     expectError("solver", "pressure solver PCG solves on one rank only; with -parallel use "
                           "solver BoomerAMG");
+
+    // mpirun without -parallel: two serial copies would write the same files; each rank
+    // stops before it starts MPI or reads the case
+    const auto serialCopies = test::runCommand(
+        "OMP_NUM_THREADS=1 mpirun --allow-run-as-root --oversubscribe -np 2 " +
+            std::string(MPS_BIN_DIR) + "/mpsFoam -case " + test::quoted(caseDir),
+        caseDir / "log.mpsFoam.withoutParallel");
+    EXPECT_EQ(serialCopies.status, 1) << serialCopies.output;
+    EXPECT_NE(serialCopies.output.find(
+                  "--> FATAL ERROR: mpsFoam was started by mpirun on 2 ranks "
+                  "(OMPI_COMM_WORLD_SIZE=2) without -parallel: each rank would run the whole "
+                  "case and write the same files. Run mpirun -np N mpsFoam -parallel "
+                  "(system/decomposeParDict), or mpsFoam without mpirun\n"),
+              std::string::npos)
+        << serialCopies.output;
+    EXPECT_EQ(serialCopies.output.find("Create time"), std::string::npos);
 }

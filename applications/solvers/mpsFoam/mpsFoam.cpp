@@ -12,6 +12,7 @@
 #include "io/TimeDirectory.hpp"
 #include "io/VTKWriter.hpp"
 #include "parallel/Communicator.hpp"
+#include "parallel/LaunchedRanks.hpp"
 #include "solver/SetDeltaT.hpp"
 #include "solver/Solver.hpp"
 #include "solver/StepReport.hpp"
@@ -79,24 +80,28 @@ void solveStep(mps::solver::Solver& solver, const mps::io::Time& time,
     }
 }
 
-/// The time directory, its VTK file, and purgeWrite; vtk is absent on the ranks that do not
-/// write (all but rank 0 of a parallel run), which keep the time's record of writes all the
-/// same.
-void writeSolution(mps::io::Time& time, const mps::ParticleSet& particles,
-                   std::optional<mps::io::VTKWriter>& vtk)
+/// The time directory and purgeWrite; all is every particle on the rank that writes (rank 0
+/// of a parallel run), while the other ranks keep the time's record of writes all the same.
+void writeTimeDirectory(mps::io::Time& time, const mps::ParticleSet& all, bool writes)
 {
     const std::string name = time.timeName();
     std::cout << "Writing fields at time = " << name << std::endl;
     const auto& root = time.caseDir().root();
-    if (vtk)
-    {
-        mps::io::writeTimeDirectory(root, name, particles,
+    if (writes)
+        mps::io::writeTimeDirectory(root, name, all,
                                     {time.value(), time.timeIndex(), time.deltaT()},
                                     time.writeFormat(), time.writePrecision());
-        vtk->write(particles, time.value(), time.timeIndex());
-    }
     for (const auto& old : time.recordWrite(name))
-        if (vtk && old != name) std::filesystem::remove_all(root / old);
+        if (writes && old != name) std::filesystem::remove_all(root / old);
+}
+
+/// The VTK file of this time: one .vtp in a serial run; in a parallel one every rank writes
+/// the particles it owns as a piece of a .pvtp (together: rank 0 gathers which pieces were
+/// written for the summary), so that ParaView opens the time as one dataset.
+void writeVTK(mps::io::VTKWriter& vtk, const mps::io::Time& time, const mps::ParticleSet& owned,
+              const mps::parallel::Communicator& comm)
+{
+    mps::parallel::agreeOnErrors(comm, [&] { vtk.write(owned, time.value(), time.timeIndex()); });
 }
 
 /// The end of the log: time per phase, solver summary, particles lost, where the results are.
@@ -128,8 +133,12 @@ int main(int argc, char* argv[])
         mps::functionObjects::addPostProcessOptions(args);
         if (!args.parse(argc, argv)) return 0;
         // a parallel run: every rank runs this program; rank 0 alone prints the log and
-        // writes (the output is gathered to it in the serial format, docs/parallel.md)
+        // writes the time directories (gathered to it in the serial format), every rank its
+        // piece of the VTK (docs/parallel.md)
         const bool parallel = args.found("parallel");
+        // mpirun -np N without -parallel would run N serial copies writing the same files;
+        // seen from the launcher's environment, before anything of MPI is started
+        if (!parallel) mps::parallel::checkNotLaunchedOnSeveralRanks("mpsFoam");
         const mps::parallel::Communicator comm =
             parallel ? mps::parallel::Communicator::world() : mps::parallel::Communicator();
         static NullBuffer nowhere;
@@ -158,13 +167,12 @@ int main(int argc, char* argv[])
                                    parallel ? mps::solver::Execution::parallel
                                             : mps::solver::Execution::serial);
         const mps::parallel::ParallelRun* decomposed = solver.parallelRun();
-        // every particle, on the rank that writes: the solver's own in a serial run, gathered
-        // to rank 0 (everyRank: to every rank) in a parallel one, for the writes
+        // every particle on every rank, for the writes: the solver's own in a serial run,
+        // gathered in a parallel one (rank 0 writes the time directory, every rank cuts anew)
         mps::ParticleSet gathered;
-        auto everyParticle = [&](bool everyRank) -> const mps::ParticleSet& {
+        auto everyParticle = [&]() -> const mps::ParticleSet& {
             if (!decomposed) return solver.particles();
-            gathered = everyRank ? decomposed->gatherAll(solver.particles())
-                                 : decomposed->gather(solver.particles());
+            gathered = decomposed->gatherAll(solver.particles());
             return gathered;
         };
         // the function objects run on every rank, on the particles it owns, and reduce their
@@ -172,16 +180,19 @@ int main(int argc, char* argv[])
         const mps::functionObjects::RunInfo run{caseDir, time, solver.kernel(), comm};
         std::optional<mps::functionObjects::FunctionObjectList> functions;
         std::optional<mps::io::VTKWriter> vtk;
-        // rank 0's output set-up can fail where the other ranks' cannot: they fail with it
+        // rank 0's output set-up (or one rank's VTK) can fail where the other ranks' cannot:
+        // they fail with it
         mps::parallel::agreeOnErrors(comm, [&] {
             functions.emplace(time.controlDict(), run);
-            if (comm.master()) vtk.emplace(caseDir.root(), time.value());
+            if (decomposed)
+                vtk.emplace(caseDir.root(), time.value(), comm);
+            else
+                vtk.emplace(caseDir.root(), time.value());
         });
-        {
-            const mps::ParticleSet& all = everyParticle(false);
-            if (vtk && !vtk->exists(time.timeIndex()))
-                vtk->write(all, time.value(), time.timeIndex());
-        }
+        // the start time's VTK file, unless a run before this one wrote it (rank 0's view of
+        // the disk decides, for every rank)
+        if (comm.max(mps::label(comm.master() && vtk->exists(time.timeIndex()))) == 0)
+            writeVTK(*vtk, time, solver.particles(), comm);
 
         std::signal(SIGINT, onStopSignal);
         std::signal(SIGTERM, onStopSignal);
@@ -206,8 +217,11 @@ int main(int argc, char* argv[])
                 functions->execute(solver.particles(), time.writeTime());
                 if (time.writeTime())
                 {
-                    const mps::ParticleSet& all = everyParticle(true);
-                    mps::parallel::agreeOnErrors(comm, [&] { writeSolution(time, all, vtk); });
+                    const mps::ParticleSet& all = everyParticle();
+                    mps::parallel::agreeOnErrors(comm, [&] {
+                        writeTimeDirectory(time, all, comm.master());
+                    });
+                    writeVTK(*vtk, time, solver.particles(), comm);
                     // a parallel run starts again from what it wrote, cut anew: balanced, and
                     // on the path a restart from this time takes
                     solver.redistribute(all);
