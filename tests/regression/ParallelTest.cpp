@@ -548,4 +548,10 @@ TEST(RegressionParallel, badInputIsOneClearErrorAndExitStatusOne)
               std::string::npos)
         << serialCopies.output;
     EXPECT_EQ(serialCopies.output.find("Create time"), std::string::npos);
+
+    // no time directory to start from (with the serial format, the analogue of a missing
+    // processor directory: every rank reads the case's own time directories)
+    useBoomerAMG(caseDir);
+    fs::remove_all(caseDir / "0");
+    expectError("noTime", "to start from (startFrom latestTime); run createParticles first");
 }
