@@ -163,20 +163,27 @@ TEST(ErrorCompensatingSource, isTheHigherOrderSourceWhereTheStepStartsAtTheRefer
     }
 }
 
-TEST(ErrorCompensatingSource, addsBothTermsWithTheirDynamicCoefficients)
+namespace {
+
+/// Both terms of the error-compensating source with their dynamic coefficients, on a lattice
+/// (Block or Block3) squeezed to spacing 0.98 L0, the step starting at contraction rate cn,
+/// predicted at rate cStar. Inside, by hand, with S = sum_j re/r_j (contractionSum) over the
+/// N neighbours inside re (the weight re/r - 1 gives n^n = S - N):
+///   (Dn/Dt)^n = cn S,   (Dn/Dt)* = cStar S
+///   b = rho/(n0 dt) cStar S + alpha1 rho/(n0 dt) cn S + alpha2 rho/dt^2 (n^n - n0)/n0
+///   alpha1 = |n^n - n0|/n0,   alpha2 = |dt/n0 cn S|
+/// Compressed and still contracting (cn > 0), the terms add up to 2 rho/(n0 dt) eps cn S;
+/// compressed and expanding back (cn < 0), they cancel: the source is the HS alone. alpha1
+/// and alpha2 are checked against their sizes, and the interior particles counted.
+template <class Lattice>
+void expectBothTermsAdd(scalar S, int neighbours, int interiorParticles, scalar alpha1Size,
+                        scalar alpha2Size)
 {
-    // squeezed lattice (spacing 0.98 L0), the step starting at contraction rate cn, predicted
-    // at rate cStar. Inside, by hand:
-    //   n^n = S - 12 with S = sum_j re/r_j,   (Dn/Dt)^n = cn S,   (Dn/Dt)* = cStar S
-    //   b = rho/(n0 dt) cStar S + alpha1 rho/(n0 dt) cn S + alpha2 rho/dt^2 (n^n - n0)/n0
-    //   alpha1 = |n^n - n0|/n0, alpha2 = |dt/n0 cn S|
-    // Compressed and still contracting (cn > 0), the terms add up to 2 rho/(n0 dt) eps cn S;
-    // compressed and expanding back (cn < 0), they cancel: the source is the HS alone
     for (const scalar cn : {0.5, -0.5})
     {
-        Block s(0.98);
-        const scalar S = contractionSum(0.98), n0 = s.kernel.n0(), cStar = 0.3;
-        const scalar nStart = S - 12, eps = (nStart - n0) / n0;
+        Lattice s(0.98);
+        const scalar n0 = s.kernel.n0(), cStar = 0.3;
+        const scalar nStart = S - neighbours, eps = (nStart - n0) / n0;
         const scalar alpha1 = std::abs(eps), alpha2 = std::abs(dt / n0 * cn * S);
         const scalar hs = rho / (n0 * dt) * cStar * S;
         const scalar expected =
@@ -187,18 +194,28 @@ TEST(ErrorCompensatingSource, addsBothTermsWithTheirDynamicCoefficients)
         ecs.startOfStep(s.particles, s.list, s.weights);
         s.converge(cStar);
         const pressure::VectorX b = s.source(ecs);
+        int interior = 0;
         for (std::size_t i = 0; i < s.particles.size(); ++i)
             if (s.interior(i))
             {
+                ++interior;
                 EXPECT_NEAR(s.particles.numberDensity[i], nStart, 1e-12 * nStart);
                 EXPECT_NEAR(b[static_cast<Eigen::Index>(i)], expected, 1e-9 * std::abs(expected))
                     << "cn " << cn << " particle " << i;
             }
-        // the sizes: the 2 % squeeze puts n^n 5.8 % above n0; the step starts changing n by
-        // 0.14 % per dt (alpha2)
-        EXPECT_NEAR(alpha1, 0.05786, 1e-5);
-        EXPECT_NEAR(alpha2, 1.4464e-3, 1e-7);
+        EXPECT_EQ(interior, interiorParticles);
+        EXPECT_NEAR(alpha1, alpha1Size, 1e-5);
+        EXPECT_NEAR(alpha2, alpha2Size, 1e-7);
     }
+}
+
+} // namespace
+
+TEST(ErrorCompensatingSource, addsBothTermsWithTheirDynamicCoefficients)
+{
+    // 12 neighbours; the 2 % squeeze puts n^n 5.8 % above n0, the step starts
+    // changing n by 0.14 % per dt (alpha2); 8 x 8 interior particles
+    expectBothTermsAdd<Block>(contractionSum(0.98), 12, 64, 0.05786, 1.4464e-3);
 }
 
 TEST(ErrorCompensatingSource, needsTheStartOfTheStep)
@@ -413,41 +430,8 @@ TEST(ErrorCompensatingSource3D, itsTermsVanishOnALatticeAtRestAndWhereTheStepSta
 
 TEST(ErrorCompensatingSource3D, addsBothTermsWithTheirDynamicCoefficients)
 {
-    // the 2-D test's hand sums with the 3-D lattice: spacing 0.98 L0, the step starting at
-    // contraction rate cn, predicted at cStar; inside
-    //   n^n = S - 32,   (Dn/Dt)^n = cn S,   (Dn/Dt)* = cStar S   (S = contractionSum3(0.98))
-    //   b = rho/(n0 dt) cStar S + alpha1 rho/(n0 dt) cn S + alpha2 rho/dt^2 (n^n - n0)/n0
-    //   alpha1 = |n^n - n0|/n0,   alpha2 = |dt/n0 cn S|
-    // still contracting (cn > 0): the terms add up to 2 rho/(n0 dt) eps cn S; expanding back
-    // (cn < 0): they cancel
-    for (const scalar cn : {0.5, -0.5})
-    {
-        Block3 s(0.98);
-        const scalar S = contractionSum3(0.98), n0 = s.kernel.n0(), cStar = 0.3;
-        const scalar nStart = S - 32, eps = (nStart - n0) / n0;
-        const scalar alpha1 = std::abs(eps), alpha2 = std::abs(dt / n0 * cn * S);
-        const scalar hs = rho / (n0 * dt) * cStar * S;
-        const scalar expected =
-            hs + alpha1 * rho / (n0 * dt) * cn * S + alpha2 * rho / (dt * dt) * eps;
-        EXPECT_NEAR(expected, cn > 0 ? hs + 2 * rho / (n0 * dt) * eps * cn * S : hs, 1e-12 * hs);
-        pressure::ErrorCompensatingSourceKhayyerGotoh2011 ecs(rho, s.kernel);
-        s.converge(cn);
-        ecs.startOfStep(s.particles, s.list, s.weights);
-        s.converge(cStar);
-        const pressure::VectorX b = s.source(ecs);
-        int interior = 0;
-        for (std::size_t i = 0; i < s.particles.size(); ++i)
-            if (s.interior(i))
-            {
-                ++interior;
-                EXPECT_NEAR(s.particles.numberDensity[i], nStart, 1e-12 * nStart);
-                EXPECT_NEAR(b[static_cast<Eigen::Index>(i)], expected, 1e-9 * std::abs(expected))
-                    << "cn " << cn << " particle " << i;
-            }
-        EXPECT_EQ(interior, 64);
-        // the sizes: the 2 % squeeze puts n^n 6.57 % above n0 (2-D: 5.79 %); the step starts
-        // changing n by 0.164 % per dt (alpha2; 2-D: 0.145 %)
-        EXPECT_NEAR(alpha1, 0.06570, 1e-5);
-        EXPECT_NEAR(alpha2, 1.6425e-3, 1e-7);
-    }
+    // the 2-D test's hand sums with the 3-D lattice, 32 neighbours; the 2 %
+    // squeeze puts n^n 6.57 % above n0 (2-D: 5.79 %), the step starts changing n by 0.164 %
+    // per dt (2-D: 0.145 %); 4 x 4 x 4 interior particles
+    expectBothTermsAdd<Block3>(contractionSum3(0.98), 32, 64, 0.06570, 1.6425e-3);
 }
