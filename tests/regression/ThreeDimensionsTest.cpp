@@ -62,6 +62,42 @@ std::pair<label, label> counts(const fs::path& caseDir, const std::string& time)
     return {p.count(ParticleType::fluid), p.count(ParticleType::inactive)};
 }
 
+/// A tank of tankAtRest run to 1 s, held at rest: fluidParticles fluid particles at 0 and 1 s
+/// and none lost; the probe's mean over 0.5-1 s within 5 % of rho g h, h = probeDepth below
+/// the initial surface; at 1 s the fluid's RMS speed below 5 % of sqrt(g depth), the 2-D
+/// tests' bound (the largest speed printed: the enhanced preset stirs its surface layer).
+void expectTankAtRest(const fs::path& caseDir, label fluidParticles, scalar depth,
+                      scalar probeDepth, const std::string& what)
+{
+    const auto [fluid0, inactive0] = counts(caseDir, "0");
+    const auto [fluid, inactive] = counts(caseDir, "1");
+    EXPECT_EQ(fluid0, fluidParticles);
+    EXPECT_EQ(fluid, fluid0);
+    EXPECT_EQ(inactive, 0);
+    const test::ProbeSeries probe =
+        test::readProbes(caseDir / "postProcessing" / "probes" / "0" / "p");
+    ASSERT_FALSE(probe.time.empty());
+    EXPECT_NEAR(probe.time.back(), 1.0, 1e-9);
+    const auto [mean, deviation] = probe.statistics(0, 0.5);
+    const scalar rhoGh = rho * g * probeDepth;
+    std::cout << what << ": p/(rho g h) over 0.5-1 s, mean " << mean / rhoGh
+              << ", standard deviation " << deviation / rhoGh << "\n";
+    EXPECT_NEAR(mean / rhoGh, 1.0, 0.05);
+    const ParticleSet last = io::readTimeDirectory(caseDir, "1");
+    scalar vMax = 0, sum2 = 0;
+    for (std::size_t i = 0; i < last.size(); ++i)
+        if (last.isFluid(i))
+        {
+            vMax = std::max(vMax, last.velocity[i].norm());
+            sum2 += last.velocity[i].squaredNorm();
+        }
+    const scalar waveSpeed = std::sqrt(g * depth);
+    const scalar rms = std::sqrt(sum2 / static_cast<scalar>(fluid));
+    std::cout << "    at t = 1 s: RMS speed " << rms / waveSpeed << ", largest "
+              << vMax / waveSpeed << " of sqrt(g h)\n";
+    EXPECT_LT(rms, 0.05 * waveSpeed);
+}
+
 
 } // namespace
 
@@ -72,35 +108,7 @@ TEST(RegressionHydrostatic3D, aTankAtRestHoldsRhoGhWithinFivePercent)
     ASSERT_EQ(test::runApplication(caseDir, "createParticles"), 0);
     ASSERT_EQ(test::runApplication(caseDir, "mpsFoam", "", "OMP_NUM_THREADS=1"), 0)
         << test::readText(caseDir / "log.mpsFoam");
-    const auto [fluid0, inactive0] = counts(caseDir, "0");
-    const auto [fluid, inactive] = counts(caseDir, "1");
-    EXPECT_EQ(fluid0, 1500);
-    EXPECT_EQ(fluid, fluid0);
-    EXPECT_EQ(inactive, 0);
-    const test::ProbeSeries probe =
-        test::readProbes(caseDir / "postProcessing" / "probes" / "0" / "p");
-    ASSERT_FALSE(probe.time.empty());
-    EXPECT_NEAR(probe.time.back(), 1.0, 1e-9);
-    const auto [mean, deviation] = probe.statistics(0, 0.5);
-    const scalar rhoGh = rho * g * 0.25;
-    std::cout << "3-D tank at rest: p/(rho g h) over 0.5-1 s, mean " << mean / rhoGh
-              << ", standard deviation " << deviation / rhoGh << "\n";
-    EXPECT_NEAR(mean / rhoGh, 1.0, 0.05);
-    // near rest: the RMS speed below 5 % of sqrt(g h), the 2-D tests' bound (the enhanced
-    // preset stirs its surface layer: the fastest particles are there, printed)
-    const ParticleSet last = io::readTimeDirectory(caseDir, "1");
-    scalar vMax = 0, sum2 = 0;
-    for (std::size_t i = 0; i < last.size(); ++i)
-        if (last.isFluid(i))
-        {
-            vMax = std::max(vMax, last.velocity[i].norm());
-            sum2 += last.velocity[i].squaredNorm();
-        }
-    const scalar waveSpeed = std::sqrt(g * 0.3);
-    const scalar rms = std::sqrt(sum2 / fluid);
-    std::cout << "    at t = 1 s: RMS speed " << rms / waveSpeed << ", largest "
-              << vMax / waveSpeed << " of sqrt(g h)\n";
-    EXPECT_LT(rms, 0.05 * waveSpeed);
+    expectTankAtRest(caseDir, 1500, 0.3, 0.25, "3-D tank at rest");
 }
 
 TEST(RegressionWeaklyCompressible3D, aTankAtRestHoldsRhoGhAtTheFloorWithinFivePercent)
@@ -128,27 +136,8 @@ TEST(RegressionWeaklyCompressible3D, aTankAtRestHoldsRhoGhAtTheFloorWithinFivePe
     const std::string log = test::readText(caseDir / "log.mpsFoam");
     EXPECT_NE(log.find("Selecting pressure scheme weaklyCompressible"), std::string::npos);
     EXPECT_NE(log.find("in 6 substeps"), std::string::npos);
-    const auto [fluid0, inactive0] = counts(caseDir, "0");
-    const auto [fluid, inactive] = counts(caseDir, "1");
-    EXPECT_EQ(fluid0, 512);
-    EXPECT_EQ(fluid, fluid0);
-    EXPECT_EQ(inactive, 0);
-    const test::ProbeSeries probe =
-        test::readProbes(caseDir / "postProcessing" / "probes" / "0" / "p");
-    ASSERT_FALSE(probe.time.empty());
-    EXPECT_NEAR(probe.time.back(), 1.0, 1e-9);
-    const auto [mean, deviation] = probe.statistics(0, 0.5);
-    const scalar rhoGh = rho * g * (depth - probeHeight);
-    std::cout << "3-D tank at rest, weaklyCompressible: p/(rho g h) at the floor over 0.5-1 s, "
-              << "mean " << mean / rhoGh << ", standard deviation " << deviation / rhoGh << "\n";
-    EXPECT_NEAR(mean / rhoGh, 1.0, 0.05);
-    const ParticleSet last = io::readTimeDirectory(caseDir, "1");
-    scalar sum2 = 0;
-    for (std::size_t i = 0; i < last.size(); ++i)
-        if (last.isFluid(i)) sum2 += last.velocity[i].squaredNorm();
-    const scalar rms = std::sqrt(sum2 / fluid) / std::sqrt(g * depth);
-    std::cout << "    at t = 1 s: RMS speed " << rms << " of sqrt(g h)\n";
-    EXPECT_LT(rms, 0.05);
+    expectTankAtRest(caseDir, 512, depth, depth - probeHeight,
+                     "3-D tank at rest, weaklyCompressible, the floor probe");
 }
 
 TEST(RegressionRestart3D, stoppedAndRestartedRunReproducesTheUninterruptedOneBitForBit)
