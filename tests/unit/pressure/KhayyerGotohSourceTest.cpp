@@ -99,9 +99,15 @@ TEST(HigherOrderSource, isZeroAtRestWhateverTheNumberDensity)
     EXPECT_GT(s.particles.numberDensity[6 * 12 + 6], 1.02 * s.kernel.n0());
 }
 
-TEST(HigherOrderSource, resistsConvergingFlowThroughThePressureEquation)
+namespace {
+
+/// Uniform contraction of a lattice (Block or Block3) at rest spacing, its surface detected by
+/// the number density, solved through the PPE with the higher-order source: the pressure is
+/// positive at every interior particle, the flow resisted.
+template <class Lattice>
+void expectConvergingFlowRaisesThePressure()
 {
-    Block s(1.0);
+    Lattice s(1.0);
     s.converge(0.5);
     freeSurface::NumberDensitySurface(0.97, s.kernel.n0())
         .detect(s.particles, s.list, s.particles.numberDensity, s.particles.freeSurface);
@@ -115,6 +121,13 @@ TEST(HigherOrderSource, resistsConvergingFlowThroughThePressureEquation)
         {
             EXPECT_GT(s.particles.pressure[i], 0) << i;
         }
+}
+
+} // namespace
+
+TEST(HigherOrderSource, resistsConvergingFlowThroughThePressureEquation)
+{
+    expectConvergingFlowRaisesThePressure<Block>();
 }
 
 TEST(ErrorCompensatingSource, isTheHigherOrderSourceWhenTheStepStartsAtRest)
@@ -382,20 +395,7 @@ TEST(HigherOrderSource3D, isZeroAtRestAndResistsConvergingFlowThroughThePressure
     EXPECT_NEAR(squeezed.particles.numberDensity[middle], contractionSum3(0.98) - 32, 1e-12);
     EXPECT_GT(squeezed.particles.numberDensity[middle], 1.06 * squeezed.kernel.n0());
 
-    Block3 s(1.0);
-    s.converge(0.5);
-    freeSurface::NumberDensitySurface(0.97, s.kernel.n0())
-        .detect(s.particles, s.list, s.particles.numberDensity, s.particles.freeSurface);
-    pressure::CholmodSolver cholmod;
-    pressure::HigherOrderSourceKhayyerGotoh2009 hs(rho, s.kernel);
-    pressure::PressureEquation ppe(s.kernel, false, cholmod, hs);
-    ppe.solve(s.particles, s.list, s.weights, dt);
-    ASSERT_GT(ppe.matrix().rows(), 0);
-    for (std::size_t i = 0; i < s.particles.size(); ++i)
-        if (s.interior(i))
-        {
-            EXPECT_GT(s.particles.pressure[i], 0) << i;
-        }
+    expectConvergingFlowRaisesThePressure<Block3>();
 }
 
 TEST(ErrorCompensatingSource3D, itsTermsVanishOnALatticeAtRestAndWhereTheStepStartsAtN0)
