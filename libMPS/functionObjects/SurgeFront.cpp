@@ -20,19 +20,18 @@ SurgeFront::SurgeFront(const io::Dictionary& dict, const word& name, const RunIn
                         "minNumberDensity", "direction"});
     // the direction the front runs: (1 0 0) (the default), (-1 0 0), or (0 +-1 0) in 3-D
     const Vector direction = dict.getOrDefault<Vector>("direction", Vector::UnitX());
-    const int vertical = verticalAxis(run.kernel.dimension());
+    vertical_ = verticalAxis(run.kernel.dimension());
     axis_ = -1;
     for (int d = 0; d < run.kernel.dimension(); ++d)
-        if (d != vertical && std::abs(direction[d]) == 1 && direction.norm() == 1) axis_ = d;
+        if (d != vertical_ && std::abs(direction[d]) == 1 && direction.norm() == 1) axis_ = d;
     if (axis_ < 0)
         dict.fatal("surgeFront direction must be a horizontal axis: (1 0 0) or (-1 0 0)" +
-                       std::string(vertical == 2 ? ", (0 1 0) or (0 -1 0)" : ""),
+                       std::string(vertical_ == 2 ? ", (0 1 0) or (0 -1 0)" : ""),
                    dict.entry("direction").line);
     sign_ = direction[axis_] > 0 ? 1 : -1;
     floor_ = dict.getOrDefault<scalar>("floor", 0);
     height_ = dict.getOrDefault<scalar>("height", 2) * run.kernel.L0();
     minNumberDensity_ = dict.getOrDefault<scalar>("minNumberDensity", 0.5) * run.kernel.n0();
-    vertical_ = verticalAxis(run.kernel.dimension());
     if (!writesOutput()) return;
     file_.open(outputDirectory() / "surgeFront.dat");
     const char* axisName = axis_ == 0 ? "x" : "y";

@@ -36,7 +36,12 @@ Dictionary Case::readDict(const std::string& relative) const
     return Dictionary::read(p, relative);
 }
 
-std::string Case::name() const { return fs::canonical(root_).filename().string(); }
+std::string Case::name() const { return directoryName(root_); }
+
+std::string directoryName(const fs::path& root)
+{
+    return fs::canonical(root).filename().string();
+}
 
 bool Case::exists(const std::string& relative) const { return fs::exists(path(relative)); }
 

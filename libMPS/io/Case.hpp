@@ -31,4 +31,8 @@ private:
     std::filesystem::path root_;
 };
 
+/// A case directory's own name: the last component of its canonical path, so that "-case ."
+/// and "-case dir/" name the directory and a symbolic link the directory it points to.
+std::string directoryName(const std::filesystem::path& root);
+
 } // namespace mps::io

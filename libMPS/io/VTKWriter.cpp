@@ -1,6 +1,7 @@
 #include "io/VTKWriter.hpp"
 
 #include "core/Error.hpp"
+#include "io/Case.hpp"
 
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
@@ -81,14 +82,6 @@ void configure(vtkXMLWriter& writer)
 bool written(vtkXMLWriter& writer)
 {
     return writer.Write() == 1 && writer.GetErrorCode() == vtkErrorCode::NoError;
-}
-
-/// The case directory's own name, its canonical path's last component: "-case ." and
-/// "-case dir/" name the directory, not "." or "" (a series VTK/.pvd), and a symbolic link
-/// the directory it points to.
-std::string directoryName(const fs::path& caseRoot)
-{
-    return fs::canonical(caseRoot).filename().string();
 }
 
 /// VTK's parallel PolyData writer, its summary listing the pieces that the ranks of a

@@ -140,29 +140,6 @@ std::vector<char> Communicator::allGatherBytes(const std::vector<char>& bytes) c
     return all;
 }
 
-std::vector<std::vector<char>> Communicator::gatherToMaster(const std::vector<char>& bytes) const
-{
-    if (!mpi_) return {bytes};
-    const int count = byteCount(bytes.size());
-    std::vector<int> counts(size_);
-    MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
-    std::vector<int> offset(size_, 0);
-    std::vector<char> all;
-    if (master())
-    {
-        offset = offsets(counts);
-        all.resize(static_cast<std::size_t>(offset.back()) +
-                   static_cast<std::size_t>(counts.back()));
-    }
-    MPI_Gatherv(bytes.data(), count, MPI_BYTE, all.data(), counts.data(), offset.data(), MPI_BYTE,
-                0, MPI_COMM_WORLD);
-    std::vector<std::vector<char>> received;
-    if (master())
-        for (int q = 0; q < size_; ++q)
-            received.emplace_back(all.begin() + offset[q], all.begin() + offset[q] + counts[q]);
-    return received;
-}
-
 int Communicator::abort(int status) const
 {
     if (mpi_ && size_ > 1) MPI_Abort(MPI_COMM_WORLD, status);

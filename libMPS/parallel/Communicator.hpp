@@ -54,9 +54,6 @@ public:
         return out;
     }
 
-    /// Every rank's bytes on rank 0 (received[q] from rank q); empty on the other ranks.
-    std::vector<std::vector<char>> gatherToMaster(const std::vector<char>& bytes) const;
-
     void barrier() const;
     /// End every rank of the run at once with status (MPI_Abort): for an error on one rank
     /// while the others wait in a collective. Returns status without MPI.

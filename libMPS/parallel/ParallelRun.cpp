@@ -72,11 +72,6 @@ std::vector<char> packed(const ParticleSet& owned)
 
 } // namespace
 
-ParticleSet ParallelRun::gather(const ParticleSet& owned) const
-{
-    return byId(comm_.gatherToMaster(packed(owned)));
-}
-
 ParticleSet ParallelRun::gatherAll(const ParticleSet& owned) const
 {
     const std::vector<char> all = comm_.allGather(packed(owned));

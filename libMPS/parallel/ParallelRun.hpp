@@ -47,9 +47,7 @@ public:
     /// The ghosts' values of field from their owners.
     template <class T> void refresh(std::vector<T>& field) const { exchange_->updateHalo(field); }
 
-    /// Every rank's owned particles, ordered by id, on rank 0 (empty on the others) ...
-    ParticleSet gather(const ParticleSet& owned) const;
-    /// ... or on every rank.
+    /// Every rank's owned particles, ordered by id, on every rank.
     ParticleSet gatherAll(const ParticleSet& owned) const;
     /// Cut again (the same method and coefficients) at the positions of all, every particle
     /// as every rank holds it, and return this rank's: the load is balanced anew, and the

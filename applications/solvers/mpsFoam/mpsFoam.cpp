@@ -133,8 +133,8 @@ int main(int argc, char* argv[])
         mps::functionObjects::addPostProcessOptions(args);
         if (!args.parse(argc, argv)) return 0;
         // a parallel run: every rank runs this program; rank 0 alone prints the log and
-        // writes the time directories (gathered to it in the serial format), every rank its
-        // piece of the VTK (docs/parallel.md)
+        // writes the time directories (in the serial format, from every particle gathered to
+        // every rank), every rank its piece of the VTK (docs/parallel.md)
         const bool parallel = args.found("parallel");
         // mpirun -np N without -parallel would run N serial copies writing the same files;
         // seen from the launcher's environment, before anything of MPI is started
