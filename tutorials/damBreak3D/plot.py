@@ -69,6 +69,17 @@ def sensors(case):
     return front[:n, 0], np.hstack([front[:n, 1:5], top[:n, 1:5]])
 
 
+def finish(fig, axes, title, filename, legendSize, legendColumns=1):
+    """A figure of stacked panels over 0-6 s: legend and title on the top one, saved."""
+    axes[0].legend(fontsize=legendSize, ncol=legendColumns)
+    axes[0].set_title(title, fontsize=9)
+    axes[-1].set_xlabel("t [s]")
+    axes[-1].set_xlim(0, 6)
+    fig.tight_layout()
+    fig.savefig(filename, dpi=110)
+    plt.close(fig)
+
+
 summary = []
 runs = {}
 for v in variants:
@@ -89,14 +100,8 @@ for k, (gauge, ax) in enumerate(zip(("H1", "H2", "H3", "H4"), axes)):
     ax.set_ylabel(f"{gauge} [m]")
     ax.set_ylim(0, 0.7 if gauge == "H4" else 0.5)
     ax.grid(alpha=0.3)
-axes[0].legend(fontsize=8)
-axes[0].set_title("Water heights: H1..H3 between the box and the water (x = 0.496, 0.992, "
-                  "1.488 m), H4 in the reservoir (2.638 m)", fontsize=9)
-axes[-1].set_xlabel("t [s]")
-axes[-1].set_xlim(0, 6)
-fig.tight_layout()
-fig.savefig("waterHeight.png", dpi=110)
-plt.close(fig)
+finish(fig, axes, "Water heights: H1..H3 between the box and the water (x = 0.496, 0.992, "
+       "1.488 m), H4 in the reservoir (2.638 m)", "waterHeight.png", legendSize=8)
 
 # pressures: raw and 10-ms averages
 fig, axes = plt.subplots(4, 1, figsize=(8, 10), sharex=True)
@@ -112,14 +117,8 @@ for ax, k in zip(axes, (0, 2, 4, 6)):
     ax.set_ylabel(f"{name} [Pa]")
     ax.set_ylim(-2000, 12000 if k < 4 else 6000)
     ax.grid(alpha=0.3)
-axes[0].legend(fontsize=7, ncol=2)
-axes[0].set_title("Box pressures: P1, P3 on its face towards the water (z = 0.021, 0.101 m), "
-                  "P5, P7 on its top", fontsize=9)
-axes[-1].set_xlabel("t [s]")
-axes[-1].set_xlim(0, 6)
-fig.tight_layout()
-fig.savefig("pressure.png", dpi=110)
-plt.close(fig)
+finish(fig, axes, "Box pressures: P1, P3 on its face towards the water (z = 0.021, 0.101 m), "
+       "P5, P7 on its top", "pressure.png", legendSize=7, legendColumns=2)
 
 riseExp = firstRise(tExp, experiment["P1"])
 meanExp = windowMean(tExp, experiment["P1"], 0.6, 1.2)
