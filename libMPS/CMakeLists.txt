@@ -73,6 +73,7 @@ add_library(MPS SHARED
     solver/PositionUpdate.cpp
     solver/PressureScheme.cpp
     solver/SetDeltaT.cpp
+    solver/CourantWarning.cpp
     solver/Solver.cpp
     solver/StepReport.cpp
     solver/TimeStepControl.cpp

@@ -7,11 +7,13 @@
 
 namespace mps::solver {
 
-void reportTimeStep(std::ostream& os, const io::Time& time, const Solver& solver)
+scalar reportTimeStep(std::ostream& os, const io::Time& time, const Solver& solver)
 {
-    os << "Courant Number max: "
-       << courantNumber(solver.maxFluidSpeed(), time.deltaT(), solver.properties().L0)
-       << "\ndeltaT = " << time.deltaT() << "\nTime = " << time.timeName() << "\n" << std::endl;
+    const scalar courant =
+        courantNumber(solver.maxFluidSpeed(), time.deltaT(), solver.properties().L0);
+    os << "Courant Number max: " << courant << "\ndeltaT = " << time.deltaT()
+       << "\nTime = " << time.timeName() << "\n" << std::endl;
+    return courant;
 }
 
 void reportStep(std::ostream& os, const Solver& solver)

@@ -9,8 +9,9 @@
 
 namespace mps::solver {
 
-/// "Courant Number max: ...", "deltaT = ...", "Time = ..." for the step about to be taken.
-void reportTimeStep(std::ostream& os, const io::Time& time, const Solver& solver);
+/// "Courant Number max: ...", "deltaT = ...", "Time = ..." for the step about to be taken;
+/// returns that Courant number.
+scalar reportTimeStep(std::ostream& os, const io::Time& time, const Solver& solver);
 
 /// The pressure scheme's line (the PPE's residuals and iterations, or the substeps), and the
 /// fluid and free-surface counts.

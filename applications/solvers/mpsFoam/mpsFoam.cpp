@@ -13,6 +13,7 @@
 #include "io/VTKWriter.hpp"
 #include "parallel/Communicator.hpp"
 #include "parallel/LaunchedRanks.hpp"
+#include "solver/CourantWarning.hpp"
 #include "solver/SetDeltaT.hpp"
 #include "solver/Solver.hpp"
 #include "solver/StepReport.hpp"
@@ -198,6 +199,7 @@ int main(int argc, char* argv[])
         std::signal(SIGTERM, onStopSignal);
         mps::ProgressReporter progress(time.value(), time.endTime());
         std::string lastWritten = time.startTimeName();
+        mps::solver::CourantWarning courantWarning;
 
         std::cout << "\nStarting time loop\n" << std::endl;
         while (time.running())
@@ -206,7 +208,8 @@ int main(int argc, char* argv[])
             stopOnSignal(time, comm);
             mps::solver::setDeltaT(time, solver, lastWritten);
             time.advance();
-            mps::solver::reportTimeStep(std::cout, time, solver);
+            courantWarning.check(std::cout, time,
+                                 mps::solver::reportTimeStep(std::cout, time, solver));
 
             solveStep(solver, time, lastWritten);
             mps::solver::reportStep(std::cout, solver);
