@@ -358,26 +358,81 @@ TEST(ThinSheets, everyDetectorFlagsOnlyTheOuterRowsOfLatticeSheets)
     }
 }
 
+namespace {
+
+/// A count against the one docs/method.md tabulates: a tabulated zero exactly; otherwise within
+/// 10 % of it plus 2 particles. The sheets' jitter comes from std::mt19937 (fixed by the
+/// standard) through std::uniform_real_distribution (not fixed: another standard library
+/// jitters otherwise), so the counts are exact here and the margin is for other libraries.
+void expectTabulated(int count, int tabulated, const std::string& what)
+{
+    if (tabulated == 0)
+        EXPECT_EQ(count, 0) << what;
+    else
+        EXPECT_NEAR(count, tabulated, 0.1 * tabulated + 2) << what << " (tabulated " << tabulated
+                                                           << ")";
+}
+
+/// docs/method.md's counts for one detector (five seeds, jitter 0.1 L0): outer rows flagged
+/// and inner rows flagged of the free sheets 3, 4 and 6 rows thick (of 340 outer and 170, 340,
+/// 680 inner), and of the sheet 3 rows thick on a wall: top row (of 170), rows below (of 340),
+/// walls under the sheet (of 170), bare walls (of 30).
+struct TabulatedCounts
+{
+    std::string detector;
+    int outer[3], inner[3];
+    int top, below, wallsUnder, bareWalls;
+};
+
+const std::vector<TabulatedCounts> tabulatedCounts{
+    {"numberDensity", {340, 340, 340}, {51, 73, 150}, 170, 77, 12, 30},
+    {"arc", {340, 340, 340}, {0, 0, 0}, 170, 0, 12, 30},
+    {"Lee2011", {339, 340, 340}, {46, 14, 29}, 169, 10, 0, 30},
+    {"Tsukamoto2016", {340, 340, 340}, {0, 0, 0}, 170, 0, 0, 30},
+    {"Marrone2010", {340, 340, 340}, {0, 0, 0}, 170, 0, 0, 30},
+};
+
+} // namespace
+
 TEST(ThinSheets, jitteredCountsOfEveryDetector)
 {
-    // a record for docs/method.md (the number-density criteria misflag some inner rows; the
-    // geometric ones are held to zero by the tests below): outer flagged / outer, inner
-    // flagged / inner, over five seeds
-    for (const auto& name : detectorNames)
+    // docs/method.md's table, every detector: the number-density criteria misflag some inner
+    // rows (numberDensity a third of the 3-row sheet's middle row, Lee2011 fewer and one
+    // outer particle missed), the geometric ones none; arc's walls are judged by number density
+    ASSERT_EQ(tabulatedCounts.size(), detectorNames.size());
+    for (const auto& t : tabulatedCounts)
     {
-        const auto detector = makeDetector(name);
-        for (const int rows : {3, 4, 6})
+        SCOPED_TRACE(t.detector);
+        const auto detector = makeDetector(t.detector);
+        const int rowsOf[3] = {3, 4, 6};
+        for (int r = 0; r < 3; ++r)
         {
+            const int rows = rowsOf[r];
             const SheetCounts c = overSeeds(freeSheet, *detector, rows, 0.1);
-            std::cout << name << ", free sheet " << rows << " rows: outer " << c.outerFlagged
-                      << "/" << c.outer << ", inner " << c.innerFlagged << "/" << c.inner << "\n";
-            EXPECT_EQ(c.outer, 5 * 2 * (sheetLength - 2 * margin));
+            std::cout << t.detector << ", free sheet " << rows << " rows: outer "
+                      << c.outerFlagged << "/" << c.outer << ", inner " << c.innerFlagged << "/"
+                      << c.inner << "\n";
+            ASSERT_EQ(c.outer, 5 * 2 * (sheetLength - 2 * margin));
+            ASSERT_EQ(c.inner, 5 * (rows - 2) * (sheetLength - 2 * margin));
+            const std::string sheet = "free sheet of " + std::to_string(rows) + " rows";
+            expectTabulated(c.outer - c.outerFlagged, c.outer - t.outer[r],
+                            sheet + ": outer particles missed");
+            expectTabulated(c.innerFlagged, t.inner[r], sheet + ": inner particles flagged");
         }
         const SheetCounts w = overSeeds(sheetOnWall, *detector, 3, 0.1);
-        std::cout << name << ", sheet of 3 rows on a wall: top " << w.outerFlagged << "/" << w.outer
-                  << ", below " << w.innerFlagged << "/" << w.inner << ", walls under "
-                  << w.wallFlagged << "/" << w.wall << ", bare walls " << w.bareWallFlagged << "/"
-                  << w.bareWall << "\n";
+        std::cout << t.detector << ", sheet of 3 rows on a wall: top " << w.outerFlagged << "/"
+                  << w.outer << ", below " << w.innerFlagged << "/" << w.inner
+                  << ", walls under " << w.wallFlagged << "/" << w.wall << ", bare walls "
+                  << w.bareWallFlagged << "/" << w.bareWall << "\n";
+        ASSERT_EQ(w.outer, 170);
+        ASSERT_EQ(w.inner, 340);
+        ASSERT_EQ(w.wall, 170);
+        ASSERT_EQ(w.bareWall, 30);
+        expectTabulated(w.outer - w.outerFlagged, w.outer - t.top, "on a wall: top row missed");
+        expectTabulated(w.innerFlagged, t.below, "on a wall: rows below flagged");
+        expectTabulated(w.wallFlagged, t.wallsUnder, "on a wall: walls under the sheet flagged");
+        expectTabulated(w.bareWall - w.bareWallFlagged, w.bareWall - t.bareWalls,
+                        "on a wall: bare walls missed");
     }
 }
 
@@ -520,8 +575,8 @@ TEST(ThreeDimensions, sheetFourThickOnlyOuterLayersFlagged)
 {
     // a sheet 4 particles thick (y), 14 x 14 in x and z, the middle 8 x 8 columns checked: the
     // two outer layers are surface, the two inner layers not. On the lattice every detector;
-    // jittered by 0.1 L0 (five seeds) the geometric ones (Tsukamoto2016, Marrone2010), the
-    // counts of the number-density ones printed
+    // jittered by 0.1 L0 (five seeds) Tsukamoto2016, Marrone2010 and Lee2011, while
+    // numberDensity flags every outer particle and 90 of the 640 inner ones (docs/method.md)
     const int n = 14, rows = 4;
     for (const scalar jitter : {0.0, 0.1})
         for (const auto& detector : detectors3())
@@ -544,13 +599,11 @@ TEST(ThreeDimensions, sheetFourThickOnlyOuterLayersFlagged)
             std::cout << "[ numbers  ] 3-D sheet of 4 layers, jitter " << jitter << ", "
                       << detector->name() << ": outer " << outerFlagged << "/" << outer
                       << ", inner " << innerFlagged << "/" << inner << std::endl;
-            const bool geometric =
-                detector->name() == "Tsukamoto2016" || detector->name() == "Marrone2010";
-            if (jitter == 0 || geometric)
-            {
-                EXPECT_EQ(outerFlagged, outer) << detector->name() << " jitter " << jitter;
+            EXPECT_EQ(outerFlagged, outer) << detector->name() << " jitter " << jitter;
+            if (jitter > 0 && detector->name() == "numberDensity")
+                expectTabulated(innerFlagged, 90, "numberDensity, jittered: inner flagged");
+            else
                 EXPECT_EQ(innerFlagged, 0) << detector->name() << " jitter " << jitter;
-            }
         }
 }
 
