@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <random>
 
 using namespace mps;
@@ -97,12 +98,36 @@ TEST(CollisionWu2014, wallsNeverMoveAndReflectWithRestitution)
     EXPECT_NEAR(p.velocity[0].x(), 0.3, 1e-14);
 }
 
-TEST(CollisionWu2014, randomCloudConservesMomentum)
+TEST(CollisionWu2014, randomCloudConservesMomentumAndChangesEveryParticleInContact)
 {
+    // the particles with a partner closer than 0.99 L0 and approaching it (brute force over all
+    // pairs) change velocity, no other does: measured 398 of the 400 (the cloud is dense, about
+    // 0.5 L0 apart on average)
     ParticleSet p = randomCloud(5);
-    const Vector before = momentum(p);
+    const ParticleSet start = p;
+    std::vector<bool> inContact(p.size(), false);
+    for (std::size_t i = 0; i < p.size(); ++i)
+        for (std::size_t j = 0; j < p.size(); ++j)
+        {
+            const Vector rij = p.position[j] - p.position[i];
+            if (j != i && rij.norm() < 0.99 * L0 &&
+                (p.velocity[i] - p.velocity[j]).dot(rij) > 0)
+                inContact[i] = true;
+        }
     collide(p);
-    EXPECT_LT((momentum(p) - before).norm(), 1e-12);
+    int changed = 0, contacts = 0, wrong = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        const bool moved = p.velocity[i] != start.velocity[i];
+        changed += moved;
+        contacts += inContact[i];
+        wrong += moved != inContact[i];
+    }
+    std::cout << "[ numbers  ] Wu2014, random cloud of 400: " << contacts
+              << " in contact, " << changed << " velocities changed" << std::endl;
+    EXPECT_LT((momentum(p) - momentum(start)).norm(), 1e-12);
+    EXPECT_EQ(wrong, 0) << "particles changed without contact or in contact and unchanged";
+    EXPECT_GT(contacts, 300) << "the cloud has close approaching pairs";
 }
 
 namespace {
