@@ -195,9 +195,11 @@ TEST(LaplacianModels, regularLattice)
 TEST(LaplacianModels, jitteredLattice)
 {
     const Comparison r = compare(test::jitteredBlock(0.1), "jittered lattice (0.1 L0), interior");
-    // eq. (10): within 25 % RMS of 2d, but a linear field gets a Laplacian of the order of
-    // its slope/L0 (zeroth-order inconsistency); HL: its lattice factor plus a larger scatter
-    EXPECT_LT(r.eq10.centred.rms, 0.25);
+    // eq. (10): measured 0.059 largest, 0.024 RMS relative error from 2d (docs/method.md),
+    // bounded at about twice; but a linear field gets a Laplacian of the order of its slope/L0
+    // (zeroth-order inconsistency); HL: its lattice factor plus a larger scatter
+    EXPECT_LT(r.eq10.centred.max, 0.12);
+    EXPECT_LT(r.eq10.centred.rms, 0.05);
     EXPECT_GT(r.eq10.linear.rms, 0.1);
     EXPECT_GT(r.hl.centred.rms, r.eq10.centred.rms);
     EXPECT_GT(r.hl.linear.rms, r.eq10.linear.rms);
@@ -207,7 +209,9 @@ TEST(LaplacianModels, nextToAWall)
 {
     const Comparison r =
         compare(test::blockOnAWall(0.1), "jittered block on a wall, two rows above it");
-    EXPECT_LT(r.eq10.centred.rms, 0.3);
+    // eq. (10): measured 0.044 largest, 0.024 RMS (docs/method.md), bounded at about twice
+    EXPECT_LT(r.eq10.centred.max, 0.09);
+    EXPECT_LT(r.eq10.centred.rms, 0.05);
     EXPECT_GT(r.hl.centred.rms, r.eq10.centred.rms);
 }
 
