@@ -167,4 +167,6 @@ TEST_P(RegressionBadInput, exitsWithOneClearMessage)
 INSTANTIATE_TEST_SUITE_P(Corpus, RegressionBadInput, ::testing::ValuesIn(readCorpus()),
                          [](const auto& info) { return info.param.name; });
 
-TEST(RegressionBadInputCorpus, holdsAtLeastThirtyCases) { EXPECT_GE(readCorpus().size(), 30u); }
+// every case of the corpus is read (a case lost to a parsing slip, or dropped, fails here):
+// a case added or removed changes this number and the README's with it
+TEST(RegressionBadInputCorpus, holdsFiftyFourCases) { EXPECT_EQ(readCorpus().size(), 54u); }
