@@ -112,21 +112,36 @@ void expectAtRest(const HydrostaticRun& run, scalar maxShare)
 
 } // namespace
 
-TEST_F(RegressionHydrostatic, originalMpsHoldsRhoGhWithinFivePercent)
+TEST_F(RegressionHydrostatic, originalMpsHoldsRhoGhWithinFivePercentAndOscillatesAboutIt)
 {
+    // the original MPS oscillates about rho g h (Wu et al. 2014, Fig. 6): measured here (coarse,
+    // after 0.75 s) mean 1.004, standard deviation 0.162 (the tutorial at L0 = 0.01 m: 1.029,
+    // 0.40, README); the deviation bounded within 30 % of the measured value (the noise is
+    // chaotic: another compiler's rounding changes it), so a quiet or a noisier original fails
     expectAtRest(*original_, 0.25);
     const auto [mean, deviation] = original_->normalisedPressure(0.75);
     RecordProperty("meanOriginal", std::to_string(mean));
+    RecordProperty("deviationOriginal", std::to_string(deviation));
+    std::cout << "original: p/(rho g h) after 0.75 s, mean " << mean << ", standard deviation "
+              << deviation << std::endl;
     EXPECT_NEAR(mean, 1.0, 0.05) << "standard deviation " << deviation;
+    EXPECT_GT(deviation, 0.11);
+    EXPECT_LT(deviation, 0.21);
 }
 
-TEST_F(RegressionHydrostatic, improvedMpsWithinThreePercentAndSteadier)
+TEST_F(RegressionHydrostatic, improvedMpsWithinThreePercentAndFourTimesSteadier)
 {
+    // measured after 0.5 s: improved mean 0.974, standard deviation 0.022; the original's 0.141
+    // (a factor 6.4; the tutorial at L0 = 0.01 m: 0.030 against 0.40, README): the improved
+    // MPS's deviation is asked to be below a quarter of the original's
     expectAtRest(*improved_, 0.1);
     const auto [mean, deviation] = improved_->normalisedPressure(0.5);
     const auto [meanOriginal, deviationOriginal] = original_->normalisedPressure(0.5);
+    std::cout << "after 0.5 s, p/(rho g h) mean / standard deviation: improved " << mean << " / "
+              << deviation << ", original " << meanOriginal << " / " << deviationOriginal
+              << std::endl;
     EXPECT_NEAR(mean, 1.0, 0.03);
-    EXPECT_LE(deviation, deviationOriginal) << "original mean " << meanOriginal;
+    EXPECT_LT(deviation, deviationOriginal / 4) << "original mean " << meanOriginal;
 }
 
 /// The tutorial as shipped (L0 = 0.01 m, 3 s) with the enhanced preset (issue 15), run once.
