@@ -7,12 +7,19 @@
 
 #include <gtest/gtest.h>
 
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
 #include <iostream>
 #include <limits>
+#include <map>
 
 namespace fs = std::filesystem;
 using namespace mps;
@@ -216,6 +223,61 @@ TEST(RegressionRestart, boomerAMGDamBreakRestartsBitForBit)
               std::string::npos);
 }
 
+namespace {
+
+/// The .vtp file, read back by VTK's reader, holds the time directory's active particles, each
+/// once, with its position, p and U by id bit for bit (both binary doubles).
+void expectVTKHoldsTheTimeDirectory(const fs::path& vtp, const fs::path& caseDir,
+                                    const std::string& time)
+{
+    SCOPED_TRACE(vtp.filename().string());
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName(vtp.c_str());
+    reader->Update();
+    vtkPolyData* data = reader->GetOutput();
+    const ParticleSet written = io::readTimeDirectory(caseDir, time);
+    const auto active =
+        static_cast<vtkIdType>(written.size()) - written.count(ParticleType::inactive);
+    ASSERT_GT(active, 0);
+    ASSERT_EQ(data->GetNumberOfPoints(), active) << "points against active particles";
+    vtkDataArray* id = data->GetPointData()->GetArray("id");
+    vtkDataArray* p = data->GetPointData()->GetArray("p");
+    vtkDataArray* U = data->GetPointData()->GetArray("U");
+    ASSERT_NE(id, nullptr);
+    ASSERT_NE(p, nullptr);
+    ASSERT_NE(U, nullptr);
+    std::map<label, std::size_t> indexOf;
+    for (std::size_t i = 0; i < written.size(); ++i)
+        if (written.type[i] != ParticleType::inactive) indexOf[written.id[i]] = i;
+    std::map<label, int> seen;
+    std::size_t unknown = 0, position = 0, pressure = 0, velocity = 0;
+    for (vtkIdType k = 0; k < data->GetNumberOfPoints(); ++k)
+    {
+        const auto particle = static_cast<label>(id->GetTuple1(k));
+        ++seen[particle];
+        const auto found = indexOf.find(particle);
+        if (found == indexOf.end())
+        {
+            ++unknown;
+            continue;
+        }
+        const std::size_t i = found->second;
+        double r[3], v[3];
+        data->GetPoint(k, r);
+        U->GetTuple(k, v);
+        position += Vector(r[0], r[1], r[2]) != written.position[i];
+        velocity += Vector(v[0], v[1], v[2]) != written.velocity[i];
+        pressure += p->GetTuple1(k) != written.pressure[i];
+    }
+    EXPECT_EQ(seen.size(), static_cast<std::size_t>(active)) << "a particle written twice";
+    EXPECT_EQ(unknown, 0u) << "ids not in the time directory";
+    EXPECT_EQ(position, 0u) << "positions differing, of " << active;
+    EXPECT_EQ(pressure, 0u) << "p differing, of " << active;
+    EXPECT_EQ(velocity, 0u) << "U differing, of " << active;
+}
+
+} // namespace
+
 TEST(RegressionMpsToVTK, convertsEveryTimeDirectoryIntoOneSeries)
 {
     const fs::path caseDir = test::coarseHydrostatic("mpsToVTK", "0.3");
@@ -232,6 +294,7 @@ TEST(RegressionMpsToVTK, convertsEveryTimeDirectoryIntoOneSeries)
         const std::string file = "mpsToVTK_" + std::to_string(state.index) + ".vtp";
         EXPECT_TRUE(fs::exists(caseDir / "VTK" / file)) << file;
         EXPECT_NE(pvd.find("file=\"" + file + "\""), std::string::npos) << file;
+        expectVTKHoldsTheTimeDirectory(caseDir / "VTK" / file, caseDir, t.name);
     }
 }
 
