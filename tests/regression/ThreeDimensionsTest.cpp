@@ -2,8 +2,8 @@
 // Tsukamoto2016 detector).
 //   Regression (coarse, seconds): a 3-D tank at rest holds rho g h within 5 %, with the
 //   semi-implicit and with the weakly compressible scheme; a coarse 3-D
-//   dam break with the box loses no particle and its front reaches the box; a stopped and
-//   restarted 3-D run reproduces the uninterrupted one bit for bit.
+//   dam break with the box loses no particle and its front reaches the box when it did (0.444 s,
+//   within 0.03 s); a stopped and restarted 3-D run reproduces the uninterrupted one bit for bit.
 //   Validation (the tutorial's default spacing, 6 s): the criteria against the
 //   experiment of Kleefsman et al. 2005 (experiment/kleefsman_2005_spheric2_exp.csv).
 
@@ -149,15 +149,16 @@ TEST(RegressionRestart3D, stoppedAndRestartedRunReproducesTheUninterruptedOneBit
     EXPECT_GT(io::readTimeDirectory(straight, "0.2").count(ParticleType::fluid), 500);
 }
 
-TEST(RegressionDamBreak3D, coarseRunLosesNoParticleAndItsFrontReachesTheBox)
+TEST(RegressionDamBreak3D, coarseRunLosesNoParticleAndItsFrontReachesTheBoxWhenMeasured)
 {
-    // L0 = 0.05 m (25 x 20 x 11 fluid particles), the tank's walls cut to 0.6 m, 0.5 s
-    const fs::path caseDir = test::coarseDamBreak3D("damBreak3D-coarse", "0.5", "0.25");
+    // L0 = 0.05 m (25 x 20 x 11 fluid particles), the tank's walls cut to 0.6 m; run to 0.6 s,
+    // beyond the arrival, so that a late front is told from one that never arrives
+    const fs::path caseDir = test::coarseDamBreak3D("damBreak3D-coarse", "0.6", "0.3");
     ASSERT_EQ(test::runApplication(caseDir, "createParticles"), 0);
     ASSERT_EQ(test::runApplication(caseDir, "mpsFoam", "", "OMP_NUM_THREADS=1"), 0)
         << "see " << caseDir / "log.mpsFoam";
     const auto [fluid0, inactive0] = counts(caseDir, "0");
-    const auto [fluid, inactive] = counts(caseDir, "0.5");
+    const auto [fluid, inactive] = counts(caseDir, "0.6");
     EXPECT_EQ(fluid0, 25 * 20 * 11);
     EXPECT_EQ(fluid, fluid0) << "no particle lost";
     EXPECT_EQ(inactive, 0);
@@ -166,6 +167,8 @@ TEST(RegressionDamBreak3D, coarseRunLosesNoParticleAndItsFrontReachesTheBox)
     const test::ProbeSeries front =
         test::readProbes(caseDir / "postProcessing" / "surgeFront" / "0" / "surgeFront.dat");
     ASSERT_FALSE(front.time.empty());
+    EXPECT_NEAR(front.values.front()[0], 1.97 + 0.025, 1e-9) << "at first the water's edge";
+    EXPECT_NEAR(front.time.back(), 0.6, 1e-9) << "the front recorded to the end";
     scalar arrival = -1;
     for (std::size_t k = 0; k < front.time.size(); ++k)
         if (front.values[k][0] <= 0.8245 + 0.05)
@@ -175,9 +178,10 @@ TEST(RegressionDamBreak3D, coarseRunLosesNoParticleAndItsFrontReachesTheBox)
         }
     std::cout << "3-D dam break, L0 = 0.05 m: the front at the box at t = " << arrival
               << " s (the experiment's P1 rise: 0.39 s)\n";
-    EXPECT_GT(arrival, 0.25);
-    EXPECT_LT(arrival, 0.5);
-    EXPECT_NEAR(front.values.front()[0], 1.97 + 0.025, 1e-9) << "at first the water's edge";
+    ASSERT_GT(arrival, 0) << "the front never reached the box in 0.6 s; last at x = "
+                          << front.values.back()[0] << " m";
+    // measured 0.444 s; within 0.03 s (7 %) of it
+    EXPECT_NEAR(arrival, 0.444, 0.03);
 }
 
 namespace {
