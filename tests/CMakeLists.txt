@@ -71,9 +71,11 @@ target_compile_definitions(testTutorials PRIVATE
     MPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" MPS_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
     MPS_TEST_TMP="${CMAKE_BINARY_DIR}/testTmp")
 add_dependencies(testTutorials mpsFoam createParticles mpsToVTK postProcess)
+# testTutorials exits with 77 where a test was skipped (GTEST_SKIP: no mpirun, no ParaView or
+# Xvfb) and none failed: ctest reports the entry as skipped, not passed
 function(mps_tutorial_test name filter label)
     add_test(NAME ${name} COMMAND testTutorials --gtest_filter=${filter})
-    set_tests_properties(${name} PROPERTIES LABELS ${label})
+    set_tests_properties(${name} PROPERTIES LABELS ${label} SKIP_RETURN_CODE 77)
 endfunction()
 mps_tutorial_test(regression.hydrostatic "RegressionHydrostatic.*" regression)
 mps_tutorial_test(regression.restart "RegressionRestart.*" regression)
@@ -85,7 +87,13 @@ mps_tutorial_test(regression.blowUp "RegressionBlowUp.*" regression)
 mps_tutorial_test(regression.kill "RegressionKill.*" regression)
 mps_tutorial_test(regression.damBreak "RegressionDamBreak.*" regression)
 mps_tutorial_test(regression.damBreakWithObstacle "RegressionDamBreakWithObstacle.*" regression)
-mps_tutorial_test(regression.paraMPS "RegressionParaMPS.*" regression)
+# ParaView loading the state, skipped where paraview or xvfb-run is absent, in an entry of its
+# own: the state-file tests beside it run everywhere
+mps_tutorial_test(regression.paraMPS
+                  "RegressionParaMPS.*:-RegressionParaMPS.paraviewLoadsTheStateWithoutAnError"
+                  regression)
+mps_tutorial_test(regression.paraMPS.paraview
+                  "RegressionParaMPS.paraviewLoadsTheStateWithoutAnError" regression)
 mps_tutorial_test(regression.hydrostatic3D "RegressionHydrostatic3D.*" regression)
 mps_tutorial_test(regression.restart3D "RegressionRestart3D.*" regression)
 mps_tutorial_test(regression.weaklyCompressible3D "RegressionWeaklyCompressible3D.*" regression)

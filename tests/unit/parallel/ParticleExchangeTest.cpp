@@ -288,6 +288,9 @@ int main(int argc, char** argv)
     ::testing::InitGoogleTest(&argc, argv);
     world(); // MPI_Init before any test; finalised at exit by MPIEnvironment
     const int failed = RUN_ALL_TESTS();
-    // every rank's verdict decides the exit status of both
-    return world().max(static_cast<label>(failed)) != 0 ? 1 : 0;
+    // every rank's verdict decides the exit status of both; 77 (ctest: skipped) where the
+    // tests were skipped (not on two ranks) and none failed
+    if (world().max(static_cast<label>(failed)) != 0) return 1;
+    const int skipped = ::testing::UnitTest::GetInstance()->skipped_test_count();
+    return world().max(static_cast<label>(skipped)) != 0 ? 77 : 0;
 }
