@@ -7,12 +7,19 @@
 
 #include <gtest/gtest.h>
 
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
 #include <iostream>
 #include <limits>
+#include <map>
 
 namespace fs = std::filesystem;
 using namespace mps;
@@ -112,21 +119,36 @@ void expectAtRest(const HydrostaticRun& run, scalar maxShare)
 
 } // namespace
 
-TEST_F(RegressionHydrostatic, originalMpsHoldsRhoGhWithinFivePercent)
+TEST_F(RegressionHydrostatic, originalMpsHoldsRhoGhWithinFivePercentAndOscillatesAboutIt)
 {
+    // the original MPS oscillates about rho g h (Wu et al. 2014, Fig. 6): measured here (coarse,
+    // after 0.75 s) mean 1.004, standard deviation 0.162 (the tutorial at L0 = 0.01 m: 1.029,
+    // 0.40, README); the deviation bounded within 30 % of the measured value (the noise is
+    // chaotic: another compiler's rounding changes it), so a quiet or a noisier original fails
     expectAtRest(*original_, 0.25);
     const auto [mean, deviation] = original_->normalisedPressure(0.75);
     RecordProperty("meanOriginal", std::to_string(mean));
+    RecordProperty("deviationOriginal", std::to_string(deviation));
+    std::cout << "original: p/(rho g h) after 0.75 s, mean " << mean << ", standard deviation "
+              << deviation << std::endl;
     EXPECT_NEAR(mean, 1.0, 0.05) << "standard deviation " << deviation;
+    EXPECT_GT(deviation, 0.11);
+    EXPECT_LT(deviation, 0.21);
 }
 
-TEST_F(RegressionHydrostatic, improvedMpsWithinThreePercentAndSteadier)
+TEST_F(RegressionHydrostatic, improvedMpsWithinThreePercentAndFourTimesSteadier)
 {
+    // measured after 0.5 s: improved mean 0.974, standard deviation 0.022; the original's 0.141
+    // (a factor 6.4; the tutorial at L0 = 0.01 m: 0.030 against 0.40, README): the improved
+    // MPS's deviation is asked to be below a quarter of the original's
     expectAtRest(*improved_, 0.1);
     const auto [mean, deviation] = improved_->normalisedPressure(0.5);
     const auto [meanOriginal, deviationOriginal] = original_->normalisedPressure(0.5);
+    std::cout << "after 0.5 s, p/(rho g h) mean / standard deviation: improved " << mean << " / "
+              << deviation << ", original " << meanOriginal << " / " << deviationOriginal
+              << std::endl;
     EXPECT_NEAR(mean, 1.0, 0.03);
-    EXPECT_LE(deviation, deviationOriginal) << "original mean " << meanOriginal;
+    EXPECT_LT(deviation, deviationOriginal / 4) << "original mean " << meanOriginal;
 }
 
 /// The tutorial as shipped (L0 = 0.01 m, 3 s) with the enhanced preset (issue 15), run once.
@@ -201,6 +223,61 @@ TEST(RegressionRestart, boomerAMGDamBreakRestartsBitForBit)
               std::string::npos);
 }
 
+namespace {
+
+/// The .vtp file, read back by VTK's reader, holds the time directory's active particles, each
+/// once, with its position, p and U by id bit for bit (both binary doubles).
+void expectVTKHoldsTheTimeDirectory(const fs::path& vtp, const fs::path& caseDir,
+                                    const std::string& time)
+{
+    SCOPED_TRACE(vtp.filename().string());
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName(vtp.c_str());
+    reader->Update();
+    vtkPolyData* data = reader->GetOutput();
+    const ParticleSet written = io::readTimeDirectory(caseDir, time);
+    const auto active =
+        static_cast<vtkIdType>(written.size()) - written.count(ParticleType::inactive);
+    ASSERT_GT(active, 0);
+    ASSERT_EQ(data->GetNumberOfPoints(), active) << "points against active particles";
+    vtkDataArray* id = data->GetPointData()->GetArray("id");
+    vtkDataArray* p = data->GetPointData()->GetArray("p");
+    vtkDataArray* U = data->GetPointData()->GetArray("U");
+    ASSERT_NE(id, nullptr);
+    ASSERT_NE(p, nullptr);
+    ASSERT_NE(U, nullptr);
+    std::map<label, std::size_t> indexOf;
+    for (std::size_t i = 0; i < written.size(); ++i)
+        if (written.type[i] != ParticleType::inactive) indexOf[written.id[i]] = i;
+    std::map<label, int> seen;
+    std::size_t unknown = 0, position = 0, pressure = 0, velocity = 0;
+    for (vtkIdType k = 0; k < data->GetNumberOfPoints(); ++k)
+    {
+        const auto particle = static_cast<label>(id->GetTuple1(k));
+        ++seen[particle];
+        const auto found = indexOf.find(particle);
+        if (found == indexOf.end())
+        {
+            ++unknown;
+            continue;
+        }
+        const std::size_t i = found->second;
+        double r[3], v[3];
+        data->GetPoint(k, r);
+        U->GetTuple(k, v);
+        position += Vector(r[0], r[1], r[2]) != written.position[i];
+        velocity += Vector(v[0], v[1], v[2]) != written.velocity[i];
+        pressure += p->GetTuple1(k) != written.pressure[i];
+    }
+    EXPECT_EQ(seen.size(), static_cast<std::size_t>(active)) << "a particle written twice";
+    EXPECT_EQ(unknown, 0u) << "ids not in the time directory";
+    EXPECT_EQ(position, 0u) << "positions differing, of " << active;
+    EXPECT_EQ(pressure, 0u) << "p differing, of " << active;
+    EXPECT_EQ(velocity, 0u) << "U differing, of " << active;
+}
+
+} // namespace
+
 TEST(RegressionMpsToVTK, convertsEveryTimeDirectoryIntoOneSeries)
 {
     const fs::path caseDir = test::coarseHydrostatic("mpsToVTK", "0.3");
@@ -217,6 +294,7 @@ TEST(RegressionMpsToVTK, convertsEveryTimeDirectoryIntoOneSeries)
         const std::string file = "mpsToVTK_" + std::to_string(state.index) + ".vtp";
         EXPECT_TRUE(fs::exists(caseDir / "VTK" / file)) << file;
         EXPECT_NE(pvd.find("file=\"" + file + "\""), std::string::npos) << file;
+        expectVTKHoldsTheTimeDirectory(caseDir / "VTK" / file, caseDir, t.name);
     }
 }
 
