@@ -62,7 +62,7 @@ set_tests_properties(unit.functionObjects.twoRanks PROPERTIES LABELS unit SKIP_R
 add_executable(testTutorials regression/TutorialTest.cpp regression/BadInputTest.cpp
                              regression/DamBreakTest.cpp regression/EnvironmentTest.cpp
                              regression/ParaMPSTest.cpp regression/ThreeDimensionsTest.cpp
-                             regression/ParallelTest.cpp
+                             regression/ParallelTest.cpp regression/LongRunTest.cpp
                              regression/CaseRunner.cpp regression/main.cpp)
 # VTK: the parallel test reads the .pvtp pieces with VTK's reader
 target_link_libraries(testTutorials PRIVATE MPS GTest::gtest ${VTK_LIBRARIES})
@@ -111,3 +111,8 @@ mps_tutorial_test(validation.damBreakWithObstacle "ValidationDamBreakWithObstacl
 mps_tutorial_test(validation.hydrostatic "ValidationHydrostatic.*" validation)
 mps_tutorial_test(validation.originalMPS "ValidationOriginalMPS.*" validation)
 mps_tutorial_test(validation.damBreak3D "ValidationDamBreak3D.*" validation)
+# every preset on every 2-D tutorial to three times its end time (tens of minutes)
+foreach(tutorial hydrostatic damBreak damBreakWithObstacle)
+    mps_tutorial_test(validation.longRun.${tutorial}
+                      "*ValidationLongRun.*/${tutorial}_*" validation)
+endforeach()

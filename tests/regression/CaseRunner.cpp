@@ -27,6 +27,29 @@ fs::path copyTutorial(const std::string& tutorial, const std::string& name)
     return target;
 }
 
+void selectVariant(const fs::path& caseDir, const std::string& variant)
+{
+    const fs::path solution = caseDir / "system" / "mpsSolution";
+    std::string text = readText(solution);
+    const std::string from = "#include \"mpsModels.improved\"";
+    const std::size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << solution;
+    text.replace(at, from.size(), "#include \"mpsModels." + variant + "\"");
+    std::ofstream(solution) << text;
+}
+
+void selectOriginalWithCollision(const fs::path& caseDir)
+{
+    selectVariant(caseDir, "original");
+    const fs::path models = caseDir / "system" / "mpsModels.original";
+    std::string text = readText(models);
+    const std::size_t at = text.find("model", text.find("\ncollision"));
+    ASSERT_NE(at, std::string::npos) << models;
+    text.replace(at, text.find(';', at) - at,
+                 "model Wu2014; Wu2014Coeffs { alpha 0.2; beta 0.5; }");
+    std::ofstream(models) << text;
+}
+
 std::size_t particlesDiffering(const ParticleSet& a, const ParticleSet& b)
 {
     if (a.size() != b.size()) return std::max(a.size(), b.size());

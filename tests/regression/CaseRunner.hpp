@@ -16,6 +16,16 @@ namespace mps::test {
 /// directory, named name.
 std::filesystem::path copyTutorial(const std::string& tutorial, const std::string& name);
 
+/// The models of a variant: system/mpsSolution includes system/mpsModels.<variant> in place
+/// of mpsModels.improved (a GoogleTest failure if it does not include that).
+void selectVariant(const std::filesystem::path& caseDir, const std::string& variant);
+
+/// The original MPS (number-density surface, no collision) with the least addition that runs
+/// it through the wall impact: the paper's collision model (section 4.2) at the tutorials'
+/// coefficients. Without it the original MPS diverges as the front meets the wall (Zhou case,
+/// t = 0.59 s, also at half the time step) or the obstacle (t = 0.13-0.18 s).
+void selectOriginalWithCollision(const std::filesystem::path& caseDir);
+
 /// The hydrostatic tutorial copied as name and coarsened (L0 = 0.02 m, fixed 0.002 s steps,
 /// written every 0.1 s), up to endTime.
 std::filesystem::path coarseHydrostatic(const std::string& name, const std::string& endTime);

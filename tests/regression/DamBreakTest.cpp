@@ -168,6 +168,25 @@ void expectVariantFrontAtTheWallWhenMeasured(const std::string& name, const std:
     expectFrontAtTheWallWhenMeasured(caseDir, name);
 }
 
+TEST(RegressionDamBreak, aFixedStepWhoseCourantNumberPassesMaxCoIsWarnedOf)
+{
+    // the paper's fixed 0.0005 s at L0 = 0.02 m, maxCo 0.05: the column's fastest particles
+    // pass 2 m/s (Co 0.05) at t = 0.07 s (the tutorial's adjustTimeStep holds Co at 0.2)
+    fs::path caseDir;
+    runTutorial("damBreak", "damBreak-coarse-fixedStep", "0.02", "0.15", "0.15", caseDir,
+                [](const fs::path& dir) {
+                    test::setEntry(dir / "system" / "controlDict", "adjustTimeStep", "no");
+                    test::setEntry(dir / "system" / "controlDict", "maxCo", "0.05");
+                });
+    if (HasFatalFailure()) return;
+    const std::string log = test::readText(caseDir / "log.mpsFoam");
+    const std::size_t warned = log.find("--> WARNING: Courant number ");
+    ASSERT_NE(warned, std::string::npos) << log;
+    EXPECT_NE(log.find("is above maxCo 0.05 (eq. 12) with the fixed deltaT 0.0005 s", warned),
+              std::string::npos)
+        << log.substr(warned, 400);
+}
+
 TEST(RegressionDamBreak, withParticleShiftingTheFrontStillArrivesWhenMeasured)
 {
     // the first "model" of system/mpsSolution is the shifting block's
@@ -183,18 +202,6 @@ TEST(RegressionDamBreak, withTheMixedSourceTheFrontStillArrivesWhenMeasured)
 }
 
 namespace {
-
-/// The models of a variant: system/mpsSolution includes system/mpsModels.<variant>.
-void selectVariant(const fs::path& caseDir, const std::string& variant)
-{
-    const fs::path solution = caseDir / "system" / "mpsSolution";
-    std::string text = test::readText(solution);
-    const std::string from = "#include \"mpsModels.improved\"";
-    const std::size_t at = text.find(from);
-    ASSERT_NE(at, std::string::npos) << solution;
-    text.replace(at, from.size(), "#include \"mpsModels." + variant + "\"");
-    std::ofstream(solution) << text;
-}
 
 /// Mean over from <= T <= to of the values.
 scalar windowMean(const std::vector<scalar>& T, const std::vector<scalar>& P, scalar from,
@@ -255,7 +262,7 @@ TEST(RegressionDamBreak, enhancedCarriesTheWallPressureTheImprovedMPSLoses)
     // 0.11 with the improved MPS and 0.29 with the enhanced preset (experiments 0.55)
     fs::path caseDir;
     runTutorial("damBreak", "damBreak-coarse-enhanced", "0.02", "1.15", "0.25", caseDir,
-                [](const fs::path& dir) { selectVariant(dir, "enhanced"); });
+                [](const fs::path& dir) { test::selectVariant(dir, "enhanced"); });
     if (HasFatalFailure()) return;
     const scalar mean =
         impactMean(zhouSignal(functionObjectFile(caseDir, "pressureSensor", "p"), 0));
@@ -346,7 +353,7 @@ protected:
     static void SetUpTestSuite()
     {
         runTutorial("damBreak", "damBreak-validation-enhanced", "", "", "0.5", caseDir_,
-                    [](const fs::path& dir) { selectVariant(dir, "enhanced"); });
+                    [](const fs::path& dir) { test::selectVariant(dir, "enhanced"); });
         // the run finished: mpsFoam's log ends as OpenFOAM's do
         const fs::path log = caseDir_ / "log.mpsFoam";
         ran_ = fs::exists(log) && test::readText(log).find("\nEnd\n") != std::string::npos;
@@ -457,7 +464,7 @@ TEST(ValidationDamBreakWithObstacle, enhancedFrontWithinTenPercentOfTheExperimen
     // deviation from Martin & Moyce is 0.084-0.088 L RMS: tutorials/damBreakWithObstacle)
     fs::path caseDir;
     runTutorial("damBreakWithObstacle", "obstacle-validation-enhanced", "", "", "0.1", caseDir,
-                [](const fs::path& dir) { selectVariant(dir, "enhanced"); });
+                [](const fs::path& dir) { test::selectVariant(dir, "enhanced"); });
     if (HasFatalFailure()) return;
     const auto koshizuka = obstacleFrontDeviation(caseDir, "koshizuka_1995_exp_front_openmps.csv");
     std::cout << "front up to the obstacle: Koshizuka 1995 largest deviation "
@@ -468,45 +475,43 @@ TEST(ValidationDamBreakWithObstacle, enhancedFrontWithinTenPercentOfTheExperimen
     EXPECT_EQ(fluidParticles(caseDir, latestTime(caseDir)), fluidParticles(caseDir, "0"));
 }
 
-namespace {
-
-/// The original MPS (number-density surface, no collision) with the least addition that runs
-/// it through the wall impact: the paper's collision model (section 4.2) at the tutorials'
-/// coefficients. Without it the original MPS diverges as the front meets the wall (Zhou case,
-/// t = 0.59 s, also at half the time step) or the obstacle (t = 0.13-0.18 s).
-void selectOriginalWithCollision(const fs::path& caseDir)
-{
-    selectVariant(caseDir, "original");
-    const fs::path models = caseDir / "system" / "mpsModels.original";
-    std::string text = test::readText(models);
-    const std::size_t at = text.find("model", text.find("\ncollision"));
-    ASSERT_NE(at, std::string::npos) << models;
-    text.replace(at, text.find(';', at) - at,
-                 "model Wu2014; Wu2014Coeffs { alpha 0.2; beta 0.5; }");
-    std::ofstream(models) << text;
-}
-
-} // namespace
-
-TEST(ValidationOriginalMPS, withTheCollisionModelRunsThroughTheZhouDamBreak)
+TEST(ValidationOriginalMPS, withTheCollisionModelRunsThroughTheZhouCaseFrontAtTheWallWhenMeasured)
 {
     fs::path caseDir;
     runTutorial("damBreak", "damBreak-validation-originalCollision", "", "", "0.5", caseDir,
-                selectOriginalWithCollision);
+                test::selectOriginalWithCollision);
     if (HasFatalFailure()) return;
     const std::string log = test::readText(caseDir / "log.mpsFoam");
     EXPECT_NE(log.find("Selecting free-surface detection numberDensity"), std::string::npos);
     EXPECT_NE(log.find("Selecting collision model Wu2014"), std::string::npos);
     EXPECT_EQ(latestTime(caseDir), "2");
     EXPECT_EQ(fluidParticles(caseDir, latestTime(caseDir)), fluidParticles(caseDir, "0"));
+    // the front criterion of the enhanced preset (ValidationDamBreak): at the wall within the
+    // measured pressure rise T = 2.49 (+0.2, -0.2); the water heights are recorded only
+    const auto front = test::readProbes(functionObjectFile(caseDir, "surgeFront", "surgeFront.dat"));
+    const scalar T = arrival(front, zhouWall - 1.5 * 0.01);
+    const scalar H1 = waterHeightDeviation(caseDir, 0, "zhou_1999_exp_h1_openmps.csv");
+    const scalar H2 = waterHeightDeviation(caseDir, 1, "zhou_1999_exp_h2_openmps.csv");
+    std::cout << "original + collision: front at the wall at T = " << T << "; H1 / H2 RMS " << H1
+              << " / " << H2 << " H\n";
+    EXPECT_GE(T, 2.3);
+    EXPECT_LE(T, 2.7);
 }
 
-TEST(ValidationOriginalMPS, withTheCollisionModelRunsThroughTheObstacleCase)
+TEST(ValidationOriginalMPS, withTheCollisionModelRunsThroughTheObstacleCaseFrontWithinTenPercent)
 {
     fs::path caseDir;
     runTutorial("damBreakWithObstacle", "obstacle-validation-originalCollision", "", "", "0.1",
-                caseDir, selectOriginalWithCollision);
+                caseDir, test::selectOriginalWithCollision);
     if (HasFatalFailure()) return;
     EXPECT_EQ(latestTime(caseDir), "1");
     EXPECT_EQ(fluidParticles(caseDir, latestTime(caseDir)), fluidParticles(caseDir, "0"));
+    // the enhanced preset's criterion (ValidationDamBreakWithObstacle): Koshizuka 1995's front
+    // up to the obstacle within 10 %
+    const auto koshizuka = obstacleFrontDeviation(caseDir, "koshizuka_1995_exp_front_openmps.csv");
+    std::cout << "original + collision, front up to the obstacle: Koshizuka 1995 largest "
+              << "deviation " << koshizuka.largestRelative << " of X, RMS " << koshizuka.rms
+              << " L over " << koshizuka.points << " points\n";
+    ASSERT_GE(koshizuka.points, 3u);
+    EXPECT_LT(koshizuka.largestRelative, 0.10);
 }
