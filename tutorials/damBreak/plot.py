@@ -17,11 +17,15 @@ import mpspost  # noqa: E402
 g, H, L, tankLength, L0 = 9.81, 0.6, 1.2, 3.22, 0.01
 rho = 1000.0
 timeScale = np.sqrt(g / H)  # T = t sqrt(g/H) = t sqrt(2g/L)
-variants = [v for v in ("original", "improved", "enhanced", "shifting", "mixedSource", "beyondPaper")
+variants = [v for v in ("original", "improved", "enhanced", "originalCollision", "weaklyCompressible",
+                        "shifting", "mixedSource", "beyondPaper")
             if os.path.isdir(v)]
-colours = {"original": "tab:red", "improved": "tab:blue", "enhanced": "tab:olive", "shifting": "tab:orange",
-           "mixedSource": "tab:pink", "beyondPaper": "tab:brown"}
+colours = {"original": "tab:red", "improved": "tab:blue", "enhanced": "tab:olive",
+           "originalCollision": "tab:gray", "weaklyCompressible": "tab:cyan",
+           "shifting": "tab:orange", "mixedSource": "tab:pink", "beyondPaper": "tab:brown"}
 labels = {"original": "original MPS", "improved": "improved MPS", "enhanced": "enhanced preset",
+          "originalCollision": "original MPS + collision model",
+          "weaklyCompressible": "weakly compressible scheme",
           "shifting": "improved MPS + particle shifting",
           "mixedSource": "improved MPS, mixed PPE source",
           "beyondPaper": "improved MPS + shifting + mixed source, no wall repulsion"}
@@ -113,6 +117,17 @@ for v in variants:
     summary += [(v, "first impact peak P (2.3 <= T <= 3.5)", P1), (v, "first impact peak T", T1),
                 (v, "highest P for 4 <= T <= 5", Pq),
                 (v, "second peak P (5 <= T <= 7.5)", P2), (v, "second peak T", T2)]
+    # the 90 mm sensing face at the same point, and the raw signals' noise about their averages
+    sensor = post(v, "pressureSensor", "p")
+    Ts, S = sensor[:, 0] * timeScale, sensor[:, 1] / (rho * g * H)
+    Ss = smoothed(Ts, S)
+    if Tp[-1] >= 4.5:
+        window, windowS = (Tp >= 3.0) & (Tp <= 4.5), (Ts >= 3.0) & (Ts <= 4.5)
+        summary += [(v, "mean averaged P for 3 <= T <= 4.5 at 0.267 H, 90 mm sensor", Ss[windowS].mean()),
+                    (v, "raw P about its average, RMS, 3 <= T <= 4.5, probe",
+                     np.sqrt(np.mean((P - Ps)[window] ** 2))),
+                    (v, "raw P about its average, RMS, 3 <= T <= 4.5, sensor",
+                     np.sqrt(np.mean((S - Ss)[windowS] ** 2)))]
 mpspost.finishPlot(fig, ax, (0, 8), (-0.1, 1.6), r"$T = t\sqrt{g/H}$",
                    r"$P = p/\rho g H$ at (3.22, 0.16) m", "Wall pressure, Zhou et al. 1999 case",
                    "pressure.png")

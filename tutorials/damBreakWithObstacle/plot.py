@@ -17,10 +17,12 @@ import mpspost  # noqa: E402
 g, L, H, rho = 9.81, 0.146, 0.292, 1000.0
 obstacleX = 0.292
 timeScale = np.sqrt(2 * g / L)  # T = t sqrt(2g/L)
-variants = [v for v in ("original", "improved", "enhanced", "paperSpacing") if os.path.isdir(v)]
+variants = [v for v in ("original", "improved", "enhanced", "originalCollision", "paperSpacing")
+            if os.path.isdir(v)]
 colours = {"original": "tab:red", "improved": "tab:blue", "enhanced": "tab:orange",
-           "paperSpacing": "tab:green"}
+           "originalCollision": "tab:gray", "paperSpacing": "tab:green"}
 labels = {"original": "original MPS", "improved": "improved MPS", "enhanced": "enhanced preset",
+          "originalCollision": "original MPS + collision model",
           "paperSpacing": "improved MPS, L0 = 0.01 m (the paper's)"}
 experiment = "experiment"
 
@@ -41,12 +43,16 @@ numerical = {
 summary = []
 
 
+def deviationFrom(measured, Tf, X):
+    """RMS and largest |X - X_measured|, and the largest |X - X_measured| / X_measured, over the
+    measured points up to the obstacle that the curve covers (the validation test's)."""
+    before = (measured["Z"] <= obstacleX / L) & (measured["T"] <= Tf[-1]) & (measured["T"] >= Tf[0])
+    d = np.interp(measured["T"][before], Tf, X) - measured["Z"][before]
+    return np.sqrt(np.mean(d ** 2)), np.max(np.abs(d)), np.max(np.abs(d) / measured["Z"][before])
+
+
 def deviationFromMartinMoyce(Tf, X):
-    """RMS and largest |X - X_MM| over the Martin & Moyce points up to the obstacle that the
-    curve covers."""
-    before = (mm["Z"] <= obstacleX / L) & (mm["T"] <= Tf[-1]) & (mm["T"] >= Tf[0])
-    d = np.interp(mm["T"][before], Tf, X) - mm["Z"][before]
-    return np.sqrt(np.mean(d ** 2)), np.max(np.abs(d))
+    return deviationFrom(mm, Tf, X)[:2]
 
 fig, ax = plt.subplots(figsize=(7, 4.5))
 T = np.linspace(0, 2.5, 50)
@@ -68,6 +74,8 @@ for v in variants:
     rms, largest = deviationFromMartinMoyce(Tf, X)
     summary.append((v, "front RMS deviation from Martin & Moyce up to the obstacle [L]", rms))
     summary.append((v, "largest deviation up to the obstacle [L]", largest))
+    summary.append((v, "largest deviation from Koshizuka 1995 up to the obstacle, relative",
+                    deviationFrom(ko, Tf, X)[2]))
 mpspost.finishPlot(fig, ax, (0, 2.5), (1, 4), r"$T = t\sqrt{2g/L}$", r"$X = x/L$",
                    "Surge front, dam break with obstacle (L = 0.146 m)", "front.png")
 
