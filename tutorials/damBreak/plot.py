@@ -21,7 +21,7 @@ variants = [v for v in ("original", "improved", "enhanced", "originalCollision",
                         "shifting", "mixedSource", "beyondPaper")
             if os.path.isdir(v)]
 colours = {"original": "tab:red", "improved": "tab:blue", "enhanced": "tab:olive",
-           "originalCollision": "tab:gray", "weaklyCompressible": "tab:cyan",
+           "originalCollision": "darkgoldenrod", "weaklyCompressible": "tab:cyan",
            "shifting": "tab:orange", "mixedSource": "tab:pink", "beyondPaper": "tab:brown"}
 labels = {"original": "original MPS", "improved": "improved MPS", "enhanced": "enhanced preset",
           "originalCollision": "original MPS + collision model",

@@ -20,7 +20,7 @@ timeScale = np.sqrt(2 * g / L)  # T = t sqrt(2g/L)
 variants = [v for v in ("original", "improved", "enhanced", "originalCollision", "paperSpacing")
             if os.path.isdir(v)]
 colours = {"original": "tab:red", "improved": "tab:blue", "enhanced": "tab:orange",
-           "originalCollision": "tab:gray", "paperSpacing": "tab:green"}
+           "originalCollision": "darkgoldenrod", "paperSpacing": "tab:green"}
 labels = {"original": "original MPS", "improved": "improved MPS", "enhanced": "enhanced preset",
           "originalCollision": "original MPS + collision model",
           "paperSpacing": "improved MPS, L0 = 0.01 m (the paper's)"}
