@@ -92,5 +92,7 @@ target_link_libraries(MPS
     PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
     PRIVATE ${VTK_LIBRARIES} ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY} ${HYPRE_LIBRARY}
             MPI::MPI_CXX)
-target_sources(MPS PRIVATE generation/ParticleGenerator.cpp)
+# the region types of createParticlesDict: one file each, registered under their word
+target_sources(MPS PRIVATE generation/ParticleGenerator.cpp generation/Region.cpp
+                           generation/FluidBox.cpp generation/Tank.cpp generation/SolidBox.cpp)
 vtk_module_autoinit(TARGETS MPS MODULES ${VTK_LIBRARIES})

@@ -1,5 +1,7 @@
 #include "generation/ParticleGenerator.hpp"
 
+#include "generation/Region.hpp"
+
 #include "core/Error.hpp"
 #include "core/Vertical.hpp"
 
@@ -155,72 +157,33 @@ ParticleSet generateParticles(const io::Dictionary& dict, scalar L0, int dimensi
     const io::Dictionary& regions = dict.subDict("regions");
     if (regions.keys().empty())
         regions.fatal("no regions in dictionary \"" + regions.name() + "\"", regions.line());
-    ParticleGenerator generator(L0, dimension);
-    struct Box
-    {
-        word name;
-        Vector min, max;
-        const io::Dictionary* dict;
-    };
-    std::vector<Box> tanks, fluids;
+    const RegionSetup setup{L0, dimension, rho, g.norm()};
+    std::vector<std::unique_ptr<Region>> selected;
     for (const auto& name : regions.keys())
-    {
-        const io::Dictionary& r = regions.subDict(name);
-        const word type = r.getWord("type", {"fluidBox", "tank", "solidBox"});
-        const Vector min = r.get<Vector>("min");
-        const Vector max = r.get<Vector>("max");
-        for (int d = 0; d < dimension; ++d)
-        {
-            if (max[d] <= min[d])
-                r.fatal("region " + name + " is empty: max must exceed min in every direction",
-                        r.entry("max").line);
-            const scalar cells = (max[d] - min[d]) / L0;
-            if (std::abs(cells - std::round(cells)) > 1e-6 * std::max(1.0, cells))
-                ioWarning("region " + name + ": its size is not a whole number of L0 (" +
-                              std::to_string(cells) + " in direction " + std::to_string(d) +
-                              "); rounded to " + std::to_string(std::lround(cells)),
-                          r.file(), r.entry("max").line);
-        }
-        if (type == "fluidBox")
-        {
-            r.checkKeywords({"type", "min", "max", "velocity", "hydrostaticPressure"});
-            fluids.push_back({name, min, max, &r});
-            generator.addFluidBox(name, min, max, r.getOrDefault<Vector>("velocity", Vector::Zero()),
-                                  r.getOrDefault<bool>("hydrostaticPressure", false), rho, g.norm());
-        }
-        else if (type == "tank")
-        {
-            r.checkKeywords({"type", "min", "max", "openTop", "wallLayers", "dummyLayers"});
-            const int wallLayers = r.getOrDefault<int>("wallLayers", 1);
-            const int dummyLayers = r.getOrDefault<int>("dummyLayers", 2);
-            if (wallLayers < 1 || dummyLayers < 0)
-                r.fatal("a tank needs wallLayers >= 1 and dummyLayers >= 0", r.line());
-            tanks.push_back({name, min, max, &r});
-            generator.addTank(name, min, max, r.getOrDefault<bool>("openTop", false), wallLayers,
-                              dummyLayers);
-        }
-        else
-        {
-            r.checkKeywords({"type", "min", "max", "wallLayers"});
-            generator.addSolidBox(name, min, max, r.getOrDefault<int>("wallLayers", 1));
-        }
-    }
-    // fluid must start inside a tank (when there is one): outside it would fall forever
+        selected.push_back(regionTypes().select(regions.subDict(name), "type", name, setup));
+    ParticleGenerator generator(L0, dimension);
+    for (const auto& region : selected) region->addTo(generator);
+    // fluid must start inside a container (when there is one): outside it would fall forever
     const scalar tolerance = 1e-9 * L0;
-    for (const auto& fluid : fluids)
+    const auto first = std::find_if(selected.begin(), selected.end(),
+                                    [](const auto& region) { return region->container(); });
+    for (const auto& region : selected)
     {
-        if (tanks.empty()) break;
-        const bool inside = std::any_of(tanks.begin(), tanks.end(), [&](const Box& tank) {
+        const auto fluid = region->fluid();
+        if (!fluid || first == selected.end()) continue;
+        const bool inside = std::any_of(selected.begin(), selected.end(), [&](const auto& other) {
+            const auto box = other->container();
+            if (!box) return false;
             for (int d = 0; d < dimension; ++d)
-                if (fluid.min[d] < tank.min[d] - tolerance || fluid.max[d] > tank.max[d] + tolerance)
+                if (fluid->min[d] < box->min[d] - tolerance || fluid->max[d] > box->max[d] + tolerance)
                     return false;
             return true;
         });
         if (!inside)
-            fluid.dict->fatal("fluid particles of region " + fluid.name + " lie outside tank " +
-                                  tanks.front().name + ": the region must lie inside a tank's "
-                                  "min .. max",
-                              fluid.dict->entry("max").line);
+            region->dict().fatal("fluid particles of region " + region->name() +
+                                     " lie outside tank " + (*first)->name() +
+                                     ": the region must lie inside a tank's min .. max",
+                                 region->dict().entry("max").line);
     }
     ParticleSet particles = generator.build();
     for (const auto& c : generator.counts())

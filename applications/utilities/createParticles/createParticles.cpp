@@ -3,6 +3,7 @@
 #include "core/ArgList.hpp"
 #include "core/Error.hpp"
 #include "generation/ParticleGenerator.hpp"
+#include "generation/Region.hpp"
 #include "io/Case.hpp"
 #include "io/TimeDirectory.hpp"
 #include "solver/PhysicalProperties.hpp"
@@ -16,7 +17,16 @@ int main(int argc, char* argv[])
         mps::ArgList args("createParticles",
                           "Create the initial particles of a case from system/createParticlesDict "
                           "and write them to the 0 directory.");
+        args.addOption("listModels", "", "List the region types of createParticlesDict, and exit");
         if (!args.parse(argc, argv)) return 0;
+        if (args.found("listModels"))
+        {
+            const auto& types = mps::generation::regionTypes();
+            std::cout << types.family() << " ";
+            for (const auto& name : types.names()) std::cout << ' ' << name;
+            std::cout << '\n';
+            return 0;
+        }
         mps::printBanner(args);
 
         const mps::io::Case caseDir(args.casePath());

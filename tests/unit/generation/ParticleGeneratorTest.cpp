@@ -3,6 +3,7 @@
 #include "core/Error.hpp"
 #include "io/Dictionary.hpp"
 #include "generation/ParticleGenerator.hpp"
+#include "generation/Region.hpp"
 
 #include <gtest/gtest.h>
 
@@ -75,6 +76,26 @@ TEST(ParticleGenerator, emptyRegionIsAnError)
     {
         EXPECT_EQ(e.message(), "region water is empty: max must exceed min in every direction");
         EXPECT_EQ(e.line(), 3);
+    }
+}
+
+TEST(ParticleGenerator, regionTypesAreSelectedByWordAndAnUnknownOneListsThem)
+{
+    // what createParticles -listModels prints
+    EXPECT_EQ(generation::regionTypes().names(),
+              (std::vector<word>{"fluidBox", "solidBox", "tank"}));
+    try
+    {
+        generate("regions {\n water { type cylinder;\n min (0 0 0); max (0.4 0.2 0); }\n}\n");
+        FAIL() << "no error";
+    }
+    catch (const FatalIOError& e)
+    {
+        EXPECT_EQ(e.message(), "Unknown type 'cylinder' in dictionary "
+                               "\"system/createParticlesDict/regions/water\"\n\n"
+                               "Valid type words are :\n3\n(\n    fluidBox\n    solidBox\n"
+                               "    tank\n)\n");
+        EXPECT_EQ(e.line(), 2);
     }
 }
 
