@@ -1,14 +1,13 @@
 #include "solver/CourantWarning.hpp"
 
-#include <algorithm>
 #include <ostream>
 
 namespace mps::solver {
 
 void CourantWarning::check(std::ostream& os, const io::Time& time, scalar courant)
 {
-    if (time.adjustTimeStep() || courant <= time.maxCo()) return;
-    if (courant <= growth * std::max(warnedAt_, time.maxCo() / growth)) return;
+    const scalar threshold = warnedAt_ > 0 ? growth * warnedAt_ : time.maxCo();
+    if (time.adjustTimeStep() || courant <= threshold) return;
     warnedAt_ = courant;
     os << "\n--> WARNING: Courant number " << courant << " at time " << time.timeName()
        << " is above maxCo " << time.maxCo() << " (eq. 12) with the fixed deltaT "
