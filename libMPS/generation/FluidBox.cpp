@@ -12,7 +12,7 @@ FluidBox::FluidBox(const io::Dictionary& dict, const word& name, const RegionSet
       hydrostatic_(dict.getOrDefault<bool>("hydrostaticPressure", false)), rho_(setup.rho),
       g_(setup.g)
 {
-    dict.checkKeywords({"type", "min", "max", "velocity", "hydrostaticPressure"});
+    dict.checkKeywords({"type", "min", "max", "transform", "velocity", "hydrostaticPressure"});
 }
 
 void FluidBox::addTo(ParticleGenerator& generator) const

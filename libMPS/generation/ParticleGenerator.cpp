@@ -7,60 +7,94 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
+#include <filesystem>
 #include <ostream>
-#include <tuple>
+#include <sstream>
+#include <unordered_map>
 
 namespace mps::generation {
 
-ParticleGenerator::ParticleGenerator(scalar L0, int dimension) : L0_(L0), dimension_(dimension) {}
+namespace {
+struct SiteHash
+{
+    std::size_t operator()(const SiteIndex& m) const
+    {
+        std::size_t h = static_cast<std::size_t>(m[0]) * 73856093u;
+        h ^= static_cast<std::size_t>(m[1]) * 19349663u;
+        h ^= static_cast<std::size_t>(m[2]) * 83492791u;
+        return h;
+    }
+};
+} // namespace
+
+ParticleGenerator::ParticleGenerator(const Lattice& lattice) : lattice_(lattice) {}
+
+ParticleGenerator::ParticleGenerator(scalar L0, int dimension)
+    : lattice_{Vector::Zero(), L0, dimension}
+{
+}
+
+void ParticleGenerator::beginRegion(RegionCount region)
+{
+    regions_.push_back(std::move(region));
+}
+
+void ParticleGenerator::add(const SiteIndex& m, ParticleType type, const Vector& velocity,
+                            scalar pressure)
+{
+    RegionCount& region = regions_.back();
+    candidates_.push_back({m, type, regions_.size() - 1, velocity, pressure});
+    ++(type == ParticleType::fluid  ? region.fluid
+       : type == ParticleType::wall ? region.wall
+                                    : region.dummy);
+}
+
+SiteIndex ParticleGenerator::firstSite(const Vector& min) const
+{
+    SiteIndex m{0, 0, 0};
+    for (int d = 0; d < lattice_.dimension; ++d) m[d] = lattice_.nearestLine(min[d], d);
+    return m;
+}
 
 std::array<long, 3> ParticleGenerator::cellCount(const Vector& min, const Vector& max) const
 {
     std::array<long, 3> n{1, 1, 1};
-    for (int d = 0; d < dimension_; ++d) n[d] = std::lround((max[d] - min[d]) / L0_);
+    for (int d = 0; d < lattice_.dimension; ++d) n[d] = std::lround((max[d] - min[d]) / lattice_.L0);
     return n;
-}
-
-Vector ParticleGenerator::site(const Vector& min, long i, long j, long k) const
-{
-    Vector r(min.x() + (i + 0.5) * L0_, min.y() + (j + 0.5) * L0_,
-             dimension_ == 3 ? min.z() + (k + 0.5) * L0_ : 0.0);
-    return r;
 }
 
 void ParticleGenerator::addFluidBox(const word& name, const Vector& min, const Vector& max,
                                     const Vector& velocity, bool hydrostatic, scalar rho, scalar g)
 {
-    RegionCount count{name, "fluidBox"};
+    beginRegion({name, "fluidBox", 0, 0, 0, false, true});
     const auto n = cellCount(min, max);
-    const int up = verticalAxis(dimension_);
+    const SiteIndex first = firstSite(min);
+    const int up = verticalAxis(lattice_.dimension);
     for (long k = 0; k < n[2]; ++k)
         for (long j = 0; j < n[1]; ++j)
             for (long i = 0; i < n[0]; ++i)
             {
-                const Vector r = site(min, i, j, k);
-                candidates_.add(r, ParticleType::fluid, 0);
-                candidates_.velocity.back() = velocity;
-                if (hydrostatic) candidates_.pressure.back() = rho * g * (max[up] - r[up]);
-                ++count.fluid;
+                const SiteIndex m{first[0] + i, first[1] + j, first[2] + k};
+                const scalar height = max[up] - lattice_.site(m)[up];
+                add(m, ParticleType::fluid, velocity, hydrostatic ? rho * g * height : 0.0);
             }
-    counts_.push_back(count);
 }
 
 void ParticleGenerator::addTank(const word& name, const Vector& min, const Vector& max,
                                 bool openTop, int wallLayers, int dummyLayers)
 {
-    RegionCount count{name, "tank"};
+    beginRegion({name, "tank"});
     const auto n = cellCount(min, max);
+    const SiteIndex first = firstSite(min);
+    const int dimension = lattice_.dimension;
     const long layers = wallLayers + dummyLayers;
     std::array<long, 3> lo{-layers, -layers, 0}, hi{n[0] + layers, n[1] + layers, 1};
-    if (dimension_ == 3)
+    if (dimension == 3)
     {
         lo[2] = -layers;
         hi[2] = n[2] + layers;
     }
-    if (openTop) hi[verticalAxis(dimension_)] = n[verticalAxis(dimension_)];
+    if (openTop) hi[verticalAxis(dimension)] = n[verticalAxis(dimension)];
     for (long k = lo[2]; k < hi[2]; ++k)
         for (long j = lo[1]; j < hi[1]; ++j)
             for (long i = lo[0]; i < hi[0]; ++i)
@@ -68,83 +102,85 @@ void ParticleGenerator::addTank(const word& name, const Vector& min, const Vecto
                 // layer = how many sites outside the interior (Chebyshev distance)
                 long layer = 0;
                 const std::array<long, 3> idx{i, j, k};
-                for (int d = 0; d < dimension_; ++d)
+                for (int d = 0; d < dimension; ++d)
                     layer = std::max({layer, -idx[d], idx[d] - n[d] + 1});
                 if (layer == 0) continue;
-                const bool wall = layer <= wallLayers;
-                candidates_.add(site(min, i, j, k), wall ? ParticleType::wall : ParticleType::dummy, 0);
-                ++(wall ? count.wall : count.dummy);
+                add({first[0] + i, first[1] + j, first[2] + k},
+                    layer <= wallLayers ? ParticleType::wall : ParticleType::dummy);
             }
-    counts_.push_back(count);
 }
 
 void ParticleGenerator::addSolidBox(const word& name, const Vector& min, const Vector& max,
                                     int wallLayers)
 {
-    RegionCount count{name, "solidBox"};
+    beginRegion({name, "solidBox", 0, 0, 0, true});
     const auto n = cellCount(min, max);
+    const SiteIndex first = firstSite(min);
     for (long k = 0; k < n[2]; ++k)
         for (long j = 0; j < n[1]; ++j)
             for (long i = 0; i < n[0]; ++i)
             {
                 long depth = std::numeric_limits<long>::max();
                 const std::array<long, 3> idx{i, j, k};
-                for (int d = 0; d < dimension_; ++d)
+                for (int d = 0; d < lattice_.dimension; ++d)
                     depth = std::min({depth, idx[d] + 1, n[d] - idx[d]});
-                const bool wall = depth <= wallLayers;
-                candidates_.add(site(min, i, j, k), wall ? ParticleType::wall : ParticleType::dummy, 0);
-                ++(wall ? count.wall : count.dummy);
+                add({first[0] + i, first[1] + j, first[2] + k},
+                    depth <= wallLayers ? ParticleType::wall : ParticleType::dummy);
             }
-    counts_.push_back(count);
 }
 
 ParticleSet ParticleGenerator::build()
 {
-    // lattice sites keyed by rounded position / L0; boundary particles first
-    using Key = std::tuple<long, long, long>;
-    auto key = [&](const Vector& r) {
-        return Key{std::lround(std::floor(r.x() / L0_)), std::lround(std::floor(r.y() / L0_)),
-                   std::lround(std::floor(r.z() / L0_))};
-    };
-    std::map<Key, std::size_t> boundary;
+    // boundary particles first, walls before dummies; the first at a site is kept
+    std::unordered_map<SiteIndex, std::size_t, SiteHash> boundary, fluid;
+    boundary.reserve(candidates_.size());
     ParticleSet out;
     removedFluid_ = removedBoundary_ = 0;
-    const std::size_t n = candidates_.size();
+    solidOverlaps_.clear();
     for (ParticleType type : {ParticleType::wall, ParticleType::dummy})
-        for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t i = 0; i < candidates_.size(); ++i)
         {
-            if (candidates_.type[i] != type) continue;
-            if (!boundary.emplace(key(candidates_.position[i]), i).second)
+            const Candidate& c = candidates_[i];
+            if (c.type != type) continue;
+            if (!boundary.emplace(c.site, i).second)
             {
                 ++removedBoundary_;
                 continue;
             }
-            out.add(candidates_.position[i], type, 0);
+            out.add(lattice_.site(c.site), type, 0);
         }
-    // a fluid particle is removed if any boundary particle is closer than L0/2
-    for (std::size_t i = 0; i < n; ++i)
+    // a fluid particle at a boundary particle's site is removed, as is a second fluid one
+    for (std::size_t i = 0; i < candidates_.size(); ++i)
     {
-        if (candidates_.type[i] != ParticleType::fluid) continue;
-        const Vector& r = candidates_.position[i];
-        const auto [cx, cy, cz] = key(r);
-        bool overlaps = false;
-        for (long dz = -1; dz <= 1 && !overlaps; ++dz)
-            for (long dy = -1; dy <= 1 && !overlaps; ++dy)
-                for (long dx = -1; dx <= 1 && !overlaps; ++dx)
-                {
-                    const auto it = boundary.find(Key{cx + dx, cy + dy, cz + dz});
-                    if (it != boundary.end() &&
-                        (candidates_.position[it->second] - r).norm() < 0.5 * L0_)
-                        overlaps = true;
-                }
-        if (overlaps)
+        const Candidate& c = candidates_[i];
+        if (c.type != ParticleType::fluid) continue;
+        const auto wall = boundary.find(c.site);
+        if (wall != boundary.end())
+        {
+            ++removedFluid_;
+            const std::size_t solid = candidates_[wall->second].region;
+            if (regions_[solid].solid && !regions_[c.region].fillsAroundSolids)
+            {
+                auto overlap = std::find_if(solidOverlaps_.begin(), solidOverlaps_.end(),
+                                            [&](const SolidOverlap& o) {
+                                                return o.fluidRegion == c.region &&
+                                                       o.solidRegion == solid;
+                                            });
+                if (overlap == solidOverlaps_.end())
+                    overlap = solidOverlaps_.insert(
+                        solidOverlaps_.end(), {c.region, solid, 0, lattice_.site(c.site)});
+                ++overlap->count;
+            }
+            continue;
+        }
+        if (!fluid.emplace(c.site, i).second)
         {
             ++removedFluid_;
             continue;
         }
-        out.add(r, ParticleType::fluid, 0);
-        out.velocity.back() = candidates_.velocity[i];
-        out.pressure.back() = candidates_.pressure[i];
+        out.add(lattice_.site(c.site), ParticleType::fluid, 0);
+        out.velocity.back() = c.velocity;
+        out.pressure.back() = c.pressure;
     }
     for (std::size_t i = 0; i < out.size(); ++i) out.id[i] = static_cast<label>(i);
     return out;
@@ -157,16 +193,24 @@ ParticleSet generateParticles(const io::Dictionary& dict, scalar L0, int dimensi
     const io::Dictionary& regions = dict.subDict("regions");
     if (regions.keys().empty())
         regions.fatal("no regions in dictionary \"" + regions.name() + "\"", regions.line());
-    const RegionSetup setup{L0, dimension, rho, g.norm()};
+    Lattice lattice{dict.getOrDefault<Vector>("latticeOrigin", Vector::Zero()), L0, dimension};
+    if (dimension == 2) lattice.origin.z() = 0;
+    if (dict.found("latticeOrigin"))
+        log << "Lattice origin " << formatPoint(lattice.origin, 3) << ", L0 = " << L0 << " m\n";
+    const RegionSetup setup{lattice, rho, g.norm(),
+                            std::filesystem::path(dict.file()).parent_path().parent_path(), &log};
     std::vector<std::unique_ptr<Region>> selected;
     for (const auto& name : regions.keys())
         selected.push_back(regionTypes().select(regions.subDict(name), "type", name, setup));
-    ParticleGenerator generator(L0, dimension);
+    // a surface in other units than the container's is said before it is drawn
+    const auto first = std::find_if(selected.begin(), selected.end(),
+                                    [](const auto& region) { return region->container(); });
+    if (first != selected.end())
+        for (const auto& region : selected) region->checkScale(*(*first)->container());
+    ParticleGenerator generator(lattice);
     for (const auto& region : selected) region->addTo(generator);
     // fluid must start inside a container (when there is one): outside it would fall forever
     const scalar tolerance = 1e-9 * L0;
-    const auto first = std::find_if(selected.begin(), selected.end(),
-                                    [](const auto& region) { return region->container(); });
     for (const auto& region : selected)
     {
         const auto fluid = region->fluid();
@@ -180,15 +224,39 @@ ParticleSet generateParticles(const io::Dictionary& dict, scalar L0, int dimensi
             return true;
         });
         if (!inside)
-            region->dict().fatal("fluid particles of region " + region->name() +
-                                     " lie outside tank " + (*first)->name() +
-                                     ": the region must lie inside a tank's min .. max",
-                                 region->dict().entry("max").line);
+        {
+            const io::Dictionary& d = region->dict();
+            d.fatal("fluid particles of region " + region->name() + " lie outside tank " +
+                        (*first)->name() + ": the region must lie inside a tank's min .. max",
+                    d.found("max") ? d.entry("max").line : d.entry("type").line);
+        }
     }
     ParticleSet particles = generator.build();
-    for (const auto& c : generator.counts())
+    const auto& counts = generator.counts();
+    for (std::size_t i = 0; i < counts.size(); ++i)
+    {
+        const RegionCount& c = counts[i];
         log << "    region " << c.name << " (" << c.type << "): " << c.fluid << " fluid, "
             << c.wall << " wall, " << c.dummy << " dummy\n";
+        if (c.fluid + c.wall + c.dummy == 0)
+        {
+            const io::Dictionary& d = selected[i]->dict();
+            d.fatal("region " + c.name + " makes no particle: no lattice site (L0 = " +
+                        std::to_string(L0) + " m) lies inside it; is it smaller than L0, or " +
+                        "outside the plane z = 0 of a 2-D case?",
+                    d.entry("type").line);
+        }
+    }
+    for (const SolidOverlap& o : generator.solidOverlaps())
+    {
+        const io::Dictionary& d = selected[o.fluidRegion]->dict();
+        d.fatal("fluid region " + counts[o.fluidRegion].name + " overlaps solid " +
+                    counts[o.solidRegion].name + ": " + std::to_string(o.count) +
+                    " of its particles lie in the solid, the first at " +
+                    formatPoint(o.first, dimension) + " (to fill around solids, use a fluidBox or " +
+                    "a surfaceFluid with a fillLevel)",
+                d.entry("type").line);
+    }
     log << "Removed " << generator.removedFluid() << " fluid particle(s) overlapping walls and "
         << generator.removedBoundary() << " duplicate boundary particle(s)\n";
     if (particles.count(ParticleType::fluid) == 0)

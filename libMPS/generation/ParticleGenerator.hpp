@@ -1,8 +1,8 @@
 #pragma once
-// Initial particle arrangements on a lattice of spacing L0: fluid boxes, tanks with wall and
-// dummy layers, solid obstacles. Particles sit at cell centres, min + (i + 1/2) L0, so a
-// region's boundary lies halfway between its outermost particles and the next lattice row.
+// Initial particle arrangements on the case's lattice (generation/Lattice.hpp): regions add
+// candidate particles at lattice sites, and the generator resolves overlaps between them.
 
+#include "generation/Lattice.hpp"
 #include "io/Dictionary.hpp"
 #include "particles/ParticleSet.hpp"
 
@@ -10,12 +10,26 @@
 
 namespace mps::generation {
 
-/// How many particles of each type one region made.
+/// How many particles of each type one region made, and how it meets other regions.
 struct RegionCount
 {
     word name;
     word type;
     label fluid = 0, wall = 0, dummy = 0;
+    /// Its boundary particles are an obstacle (solidBox, surfaceSolid, a solid shape), not a
+    /// container's walls.
+    bool solid = false;
+    /// Its fluid fills what the solids leave free (fluidBox, surfaceFluid below a fillLevel);
+    /// the fluid of any other region must not overlap a solid.
+    bool fillsAroundSolids = false;
+};
+
+/// Fluid particles of a region that may not overlap solids, at sites of a solid region.
+struct SolidOverlap
+{
+    std::size_t fluidRegion, solidRegion;
+    label count = 0;
+    Vector first;  ///< the position of the first of them
 };
 
 /// Collects regions, then resolves overlaps: boundary particles win over fluid, and of two
@@ -23,10 +37,20 @@ struct RegionCount
 class ParticleGenerator
 {
 public:
+    explicit ParticleGenerator(const Lattice& lattice);
+    /// On the lattice of origin (0 0 0).
     ParticleGenerator(scalar L0, int dimension);
 
-    /// Fluid filling [min, max]; with hydrostatic, p = rho |g| (max - r) along the vertical
-    /// (y in 2-D, z in 3-D: core/Vertical.hpp).
+    const Lattice& lattice() const { return lattice_; }
+
+    /// Start a region: the particles added next count towards it.
+    void beginRegion(RegionCount region);
+    /// A candidate particle at site m of the current region.
+    void add(const SiteIndex& m, ParticleType type, const Vector& velocity = Vector::Zero(),
+             scalar pressure = 0);
+
+    /// Fluid filling [min, max] (min on a lattice line); with hydrostatic,
+    /// p = rho |g| (max - r) along the vertical (y in 2-D, z in 3-D: core/Vertical.hpp).
     void addFluidBox(const word& name, const Vector& min, const Vector& max,
                      const Vector& velocity, bool hydrostatic, scalar rho, scalar g);
     /// Walls around the box [min, max]: wallLayers of wall, then dummyLayers of dummy
@@ -38,24 +62,36 @@ public:
 
     /// The particles with overlaps removed, ids 0..N-1.
     ParticleSet build();
-    const std::vector<RegionCount>& counts() const { return counts_; }
+    const std::vector<RegionCount>& counts() const { return regions_; }
     label removedFluid() const { return removedFluid_; }
     label removedBoundary() const { return removedBoundary_; }
+    /// Found by build(): per pair of regions, fluid that may not overlap a solid but does.
+    const std::vector<SolidOverlap>& solidOverlaps() const { return solidOverlaps_; }
 
 private:
+    /// The first site of a box whose min is on a lattice line, and its sites per direction.
+    SiteIndex firstSite(const Vector& min) const;
     std::array<long, 3> cellCount(const Vector& min, const Vector& max) const;
-    Vector site(const Vector& min, long i, long j, long k) const;
 
-    scalar L0_;
-    int dimension_;
-    ParticleSet candidates_;
-    std::vector<RegionCount> counts_;
+    struct Candidate
+    {
+        SiteIndex site;
+        ParticleType type;
+        std::size_t region;
+        Vector velocity;
+        scalar pressure;
+    };
+
+    Lattice lattice_;
+    std::vector<Candidate> candidates_;
+    std::vector<RegionCount> regions_;
     label removedFluid_ = 0;
     label removedBoundary_ = 0;
+    std::vector<SolidOverlap> solidOverlaps_;
 };
 
-/// Build the particles of a createParticlesDict (its regions { } dictionary); errors name the
-/// region and keyword.
+/// Build the particles of a createParticlesDict (its regions { } dictionary and the
+/// latticeOrigin); errors name the region and keyword.
 ParticleSet generateParticles(const io::Dictionary& dict, scalar L0, int dimension, scalar rho,
                               const Vector& g, std::ostream& log);
 

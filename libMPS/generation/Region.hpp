@@ -1,24 +1,30 @@
 #pragma once
 // A region of system/createParticlesDict: a named part of the case that puts particles on the
 // lattice (water, a tank, an obstacle). Each region type is a class of its own, registered
-// under the word its `type` entry gives (fluidBox, tank, solidBox), so that a new shape is one
-// file and createParticles -listModels lists every type.
+// under the word its `type` entry gives (fluidBox, tank, solidBox, surfaceSolid, cylinder, ...),
+// so that a new shape is one file and createParticles -listModels lists every type.
 
+#include "generation/Lattice.hpp"
 #include "generation/ParticleGenerator.hpp"
 #include "io/SelectionTable.hpp"
 
+#include <filesystem>
+#include <iosfwd>
 #include <optional>
 
 namespace mps::generation {
 
-/// What every region is built with: the lattice, and the fluid's density and gravity for a
-/// hydrostatic initial pressure.
+/// What every region is built with: the case's lattice, and the fluid's density and gravity
+/// for a hydrostatic initial pressure.
 struct RegionSetup
 {
-    scalar L0;
-    int dimension;
+    Lattice lattice;
     scalar rho;
     scalar g;
+    /// The case directory, for the surface files of constant/triSurface.
+    std::filesystem::path caseDir;
+    /// Where regions report what they read (a surface's size), if anywhere.
+    std::ostream* log = nullptr;
 };
 
 /// An axis-aligned box [min, max], read from a region's min and max entries.
@@ -27,8 +33,10 @@ struct RegionBox
     Vector min, max;
 };
 
-/// The region's min and max: a FatalIOError if the box is empty in a direction, a warning if
-/// a side is not a whole number of L0 (it is rounded).
+/// The region's min and max, moved by its transform (a scale and a translation: a box is not
+/// rotated) and onto the lattice: a FatalIOError if the box is empty in a direction, a warning
+/// if a side is not a whole number of L0 (it is rounded) or min is not on a lattice line (it
+/// is moved to the nearest).
 RegionBox readBox(const io::Dictionary& dict, const word& name, const RegionSetup& setup);
 
 /// A region: adds its particles to the generator.
@@ -44,6 +52,9 @@ public:
     virtual std::optional<RegionBox> container() const { return std::nullopt; }
     /// The box the region fills with fluid; none for a boundary.
     virtual std::optional<RegionBox> fluid() const { return std::nullopt; }
+    /// Check the region's size against the case's container (its box): a surface region
+    /// says when it looks drawn in other units.
+    virtual void checkScale(const RegionBox& /*container*/) const {}
 
     const io::Dictionary& dict() const { return dict_; }
     const word& name() const { return name_; }

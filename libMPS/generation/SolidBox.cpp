@@ -10,7 +10,7 @@ SolidBox::SolidBox(const io::Dictionary& dict, const word& name, const RegionSet
     : Region(dict, name), box_(readBox(dict, name, setup)),
       wallLayers_(dict.getOrDefault<int>("wallLayers", 1))
 {
-    dict.checkKeywords({"type", "min", "max", "wallLayers"});
+    dict.checkKeywords({"type", "min", "max", "transform", "wallLayers"});
 }
 
 void SolidBox::addTo(ParticleGenerator& generator) const

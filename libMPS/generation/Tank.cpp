@@ -12,7 +12,7 @@ Tank::Tank(const io::Dictionary& dict, const word& name, const RegionSetup& setu
       wallLayers_(dict.getOrDefault<int>("wallLayers", 1)),
       dummyLayers_(dict.getOrDefault<int>("dummyLayers", 2))
 {
-    dict.checkKeywords({"type", "min", "max", "openTop", "wallLayers", "dummyLayers"});
+    dict.checkKeywords({"type", "min", "max", "transform", "openTop", "wallLayers", "dummyLayers"});
     if (wallLayers_ < 1 || dummyLayers_ < 0)
         dict.fatal("a tank needs wallLayers >= 1 and dummyLayers >= 0", dict.line());
 }

@@ -410,4 +410,16 @@ template <> std::vector<Vector> Dictionary::get<std::vector<Vector>>(const std::
     return v;
 }
 
+template <>
+std::pair<Vector, scalar> Dictionary::get<std::pair<Vector, scalar>>(const std::string& keyword) const
+{
+    ValueReader r(*this, entry(keyword));
+    r.expect('(', "((axis) angle)");
+    const Vector axis = r.readVector();
+    const scalar angle = r.readScalar();
+    r.expect(')', "')' closing ((axis) angle)");
+    r.expectEnd();
+    return {axis, angle};
+}
+
 } // namespace mps::io

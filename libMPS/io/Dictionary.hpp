@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mps::io {
@@ -102,6 +103,8 @@ template <> std::vector<scalar> Dictionary::get<std::vector<scalar>>(const std::
 template <> std::vector<label> Dictionary::get<std::vector<label>>(const std::string&) const;
 template <> std::vector<word> Dictionary::get<std::vector<word>>(const std::string&) const;
 template <> std::vector<Vector> Dictionary::get<std::vector<Vector>>(const std::string&) const;
+/// An axis and an angle, ((x y z) angle), as OpenFOAM's -rotate-angle takes them.
+template <> std::pair<Vector, scalar> Dictionary::get<std::pair<Vector, scalar>>(const std::string&) const;
 
 /// "Unknown <what> 'x' ... Valid <what> words are: (...)" as OpenFOAM prints it.
 std::string unknownWordMessage(const std::string& what, const std::string& value,

@@ -83,18 +83,20 @@ TEST(ParticleGenerator, regionTypesAreSelectedByWordAndAnUnknownOneListsThem)
 {
     // what createParticles -listModels prints
     EXPECT_EQ(generation::regionTypes().names(),
-              (std::vector<word>{"fluidBox", "solidBox", "tank"}));
+              (std::vector<word>{"cylinder", "fluidBox", "polygon", "solidBox", "sphere",
+                                 "surfaceFluid", "surfaceSolid", "surfaceWall", "tank"}));
     try
     {
-        generate("regions {\n water { type cylinder;\n min (0 0 0); max (0.4 0.2 0); }\n}\n");
+        generate("regions {\n water { type cone;\n min (0 0 0); max (0.4 0.2 0); }\n}\n");
         FAIL() << "no error";
     }
     catch (const FatalIOError& e)
     {
-        EXPECT_EQ(e.message(), "Unknown type 'cylinder' in dictionary "
+        EXPECT_EQ(e.message(), "Unknown type 'cone' in dictionary "
                                "\"system/createParticlesDict/regions/water\"\n\n"
-                               "Valid type words are :\n3\n(\n    fluidBox\n    solidBox\n"
-                               "    tank\n)\n");
+                               "Valid type words are :\n9\n(\n    cylinder\n    fluidBox\n"
+                               "    polygon\n    solidBox\n    sphere\n    surfaceFluid\n"
+                               "    surfaceSolid\n    surfaceWall\n    tank\n)\n");
         EXPECT_EQ(e.line(), 2);
     }
 }
