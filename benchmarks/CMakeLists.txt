@@ -2,6 +2,10 @@ find_package(benchmark REQUIRED)
 add_executable(mpsBenchmark mpsBenchmark.cpp)
 target_link_libraries(mpsBenchmark PRIVATE MPS benchmark::benchmark)
 target_compile_definitions(mpsBenchmark PRIVATE MPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# createParticles from an STL surface at a million particles; VTK writes the surface
+add_executable(createParticlesBenchmark createParticlesBenchmark.cpp)
+target_link_libraries(createParticlesBenchmark PRIVATE MPS benchmark::benchmark ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS createParticlesBenchmark MODULES ${VTK_LIBRARIES})
 
 if(MPS_BUILD_TESTS)
     # not a timing test: it only checks that the benchmark runs

@@ -7,10 +7,8 @@
 #include <vtkCutter.h>
 #include <vtkDataArray.h>
 #include <vtkFeatureEdges.h>
-#include <vtkGenericCell.h>
 #include <vtkIdList.h>
 #include <vtkMassProperties.h>
-#include <vtkOBBTree.h>
 #include <vtkOBJReader.h>
 #include <vtkPlane.h>
 #include <vtkPointData.h>
@@ -181,8 +179,6 @@ public:
         }
         locator_->SetDataSet(surface_);
         locator_->BuildLocator();
-        tree_->SetDataSet(surface_);
-        tree_->BuildLocator();
     }
 
     RegionBox bounds() const override { return report_.bounds; }
@@ -226,23 +222,42 @@ public:
 private:
     /// The x of every crossing of the line (y, z) along x; the line is moved off the lattice
     /// row by a small irrational fraction of the surface's size, so that it does not run
-    /// along an edge of the triangulation (where one crossing would count twice or not).
+    /// through an edge of the triangulation (where one crossing would count twice or not).
+    /// VTK's locator gives the facets along the line; the crossing of each is found in the
+    /// (y, z) projection, where the line is a point: inside the projected triangle, by the
+    /// signs of its three edge functions, it crosses at the plane's x there.
     std::vector<scalar> crossings(scalar y, scalar z) const
     {
         const Vector size = report_.bounds.max - report_.bounds.min;
         const scalar nudge = 1e-9 * std::max(1e-30, size.norm());
-        double a[3] = {report_.bounds.min.x() - 1 - size.x(), y + 1.4142135 * nudge,
-                       z + 1.7320508 * nudge};
-        double b[3] = {report_.bounds.max.x() + 1 + size.x(), a[1], a[2]};
-        auto points = Ptr<vtkPoints>::New();
-        tree_->IntersectWithLine(a, b, points, nullptr);
+        const scalar py = y + 1.4142135 * nudge, pz = z + 1.7320508 * nudge;
+        double a[3] = {report_.bounds.min.x() - 1 - size.x(), py, pz};
+        double b[3] = {report_.bounds.max.x() + 1 + size.x(), py, pz};
+        locator_->FindCellsAlongLine(a, b, 0.0, candidates_);
         std::vector<scalar> xs;
-        for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i) xs.push_back(points->GetPoint(i)[0]);
+        for (vtkIdType c = 0; c < candidates_->GetNumberOfIds(); ++c)
+        {
+            const vtkIdType* corner;
+            vtkIdType count;
+            surface_->GetCellPoints(candidates_->GetId(c), count, corner);
+            if (count != 3) continue;
+            double p[3][3];
+            for (int v = 0; v < 3; ++v) surface_->GetPoint(corner[v], p[v]);
+            // edge functions of the projected triangle at (py, pz): all of one sign inside
+            scalar w[3];
+            for (int v = 0; v < 3; ++v)
+            {
+                const double* s = p[(v + 1) % 3];
+                const double* t = p[(v + 2) % 3];
+                w[v] = (t[1] - s[1]) * (pz - s[2]) - (t[2] - s[2]) * (py - s[1]);
+            }
+            const bool positive = w[0] > 0 && w[1] > 0 && w[2] > 0;
+            const bool negative = w[0] < 0 && w[1] < 0 && w[2] < 0;
+            if (!positive && !negative) continue;
+            const scalar total = w[0] + w[1] + w[2];
+            xs.push_back((w[0] * p[0][0] + w[1] * p[1][0] + w[2] * p[2][0]) / total);
+        }
         std::sort(xs.begin(), xs.end());
-        // a crossing through a shared edge is reported by both facets: count it once
-        xs.erase(std::unique(xs.begin(), xs.end(),
-                             [&](scalar p, scalar q) { return std::abs(p - q) < nudge; }),
-                 xs.end());
         return xs;
     }
 
@@ -262,7 +277,7 @@ private:
     Ptr<vtkPolyData> surface_;
     SurfaceReport report_;
     Ptr<vtkStaticCellLocator> locator_ = Ptr<vtkStaticCellLocator>::New();
-    Ptr<vtkOBBTree> tree_ = Ptr<vtkOBBTree>::New();
+    Ptr<vtkIdList> candidates_ = Ptr<vtkIdList>::New();
 };
 
 /// The loops (or open polylines) where the plane z = 0 cuts the surface.

@@ -1,9 +1,9 @@
 #pragma once
 // A triangulated surface read from a file with VTK's readers (STL ASCII or binary, OBJ, VTP,
 // legacy VTK), moved by the region's transform. In 3-D, a site is inside a closed surface by
-// the parity of the surface's crossings along its lattice row (one ray a row, VTK's OBB tree),
-// and its distance to the surface is VTK's cell locator's; an open surface's inside is behind
-// the facet nearest to the site. In 2-D the surface is first cut by the case's plane z = 0
+// the parity of the surface's crossings along its lattice row (one line a row, through the
+// facets VTK's cell locator finds along it), and its distance to the surface is the cell
+// locator's; an open surface's inside is behind the facet nearest to the site. In 2-D the surface is first cut by the case's plane z = 0
 // (VTK's cutter), and the loops of the cut are a PolygonGeometry.
 
 #include "generation/Geometry.hpp"

@@ -184,6 +184,37 @@ TEST(RegressionDamBreak3D, coarseRunLosesNoParticleAndItsFrontReachesTheBoxWhenM
     EXPECT_NEAR(arrival, 0.444, 0.03);
 }
 
+TEST(RegressionDamBreak3D, theBoxReadFromItsStlFileGivesTheSolidBoxRunByteForByte)
+{
+    // tutorials/damBreak3D's ./Allrun stlBox, coarse: the box region replaced by the
+    // surfaceSolid of constant/triSurface/box.stl; 0/ and the run to 0.1 s byte-identical
+    const fs::path solidBox = test::coarseDamBreak3D("damBreak3D-solidBox", "0.1", "0.1");
+    const fs::path stlBox = test::coarseDamBreak3D("damBreak3D-stlBox", "0.1", "0.1");
+    const fs::path dict = stlBox / "system" / "createParticlesDict";
+    std::string text = test::readText(dict);
+    const std::size_t begin = text.find("    box\n"), end = text.find("    }\n", begin);
+    ASSERT_NE(begin, std::string::npos);
+    text.replace(begin, end + 6 - begin,
+                 "    box { type surfaceSolid; file box.stl; wallLayers 1; }\n");
+    std::ofstream(dict) << text;
+    for (const fs::path& caseDir : {solidBox, stlBox})
+    {
+        ASSERT_EQ(test::runApplication(caseDir, "createParticles"), 0);
+        ASSERT_EQ(test::runApplication(caseDir, "mpsFoam", "", "OMP_NUM_THREADS=1"), 0)
+            << "see " << caseDir / "log.mpsFoam";
+    }
+    EXPECT_NE(test::readText(stlBox / "log.createParticles").find("region box (surfaceSolid): 0 fluid, 66 wall, 6 dummy"),
+              std::string::npos);
+    for (const char* time : {"0", "0.1"})
+        for (const auto& field : fs::recursive_directory_iterator(solidBox / time))
+        {
+            if (!field.is_regular_file()) continue;
+            const fs::path name = fs::relative(field.path(), solidBox / time);
+            EXPECT_EQ(test::readText(field.path()), test::readText(stlBox / time / name))
+                << time << "/" << name.string() << " differs";
+        }
+}
+
 namespace {
 
 /// Centred moving average of width seconds (the 10 ms), as tutorials/damBreak3D/plot.py.
