@@ -40,6 +40,13 @@ Vector toVector(const double p[3])
     return Vector(p[0], p[1], p[2]);
 }
 
+template <class Reader> Ptr<vtkAlgorithm> newReader(const std::filesystem::path& file)
+{
+    auto reader = Ptr<Reader>::New();
+    reader->SetFileName(file.c_str());
+    return reader;
+}
+
 /// The file through the reader its extension names, cleaned (shared points merged) and
 /// triangulated; null with what set when it cannot be read.
 Ptr<vtkPolyData> readTriangles(const std::filesystem::path& file, std::string& what)
@@ -58,32 +65,12 @@ Ptr<vtkPolyData> readTriangles(const std::filesystem::path& file, std::string& w
     std::string extension = file.extension().string();
     std::transform(extension.begin(), extension.end(), extension.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    Ptr<vtkAlgorithm> reader;
-    if (extension == ".stl")
-    {
-        auto stl = Ptr<vtkSTLReader>::New();
-        stl->SetFileName(file.c_str());
-        reader = stl;
-    }
-    else if (extension == ".obj")
-    {
-        auto obj = Ptr<vtkOBJReader>::New();
-        obj->SetFileName(file.c_str());
-        reader = obj;
-    }
-    else if (extension == ".vtp")
-    {
-        auto vtp = Ptr<vtkXMLPolyDataReader>::New();
-        vtp->SetFileName(file.c_str());
-        reader = vtp;
-    }
-    else if (extension == ".vtk")
-    {
-        auto legacy = Ptr<vtkPolyDataReader>::New();
-        legacy->SetFileName(file.c_str());
-        reader = legacy;
-    }
-    else
+    Ptr<vtkAlgorithm> reader = extension == ".stl"   ? newReader<vtkSTLReader>(file)
+                               : extension == ".obj" ? newReader<vtkOBJReader>(file)
+                               : extension == ".vtp" ? newReader<vtkXMLPolyDataReader>(file)
+                               : extension == ".vtk" ? newReader<vtkPolyDataReader>(file)
+                                                     : nullptr;
+    if (!reader)
     {
         what = "its extension is not one of .stl, .obj, .vtp, .vtk";
         return nullptr;

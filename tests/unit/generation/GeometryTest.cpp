@@ -345,6 +345,7 @@ TEST(GeometryBadInput, eachHasOneClearMessageWithItsLine)
     const fs::path dir = caseDir("bad");
     const fs::path surfaces = dir / "constant" / "triSurface";
     std::ofstream(surfaces / "garbage.stl") << "this is not a surface\n";
+    std::ofstream(surfaces / "part.iges") << "an IGES file\n";
     auto open = box(Vector(0.1, 0.1, 0.1), Vector(0.2, 0.2, 0.2));
     open.pop_back();  // one triangle of the face x = 0.2 missing
     writeStl(surfaces / "open.stl", open, false);
@@ -362,6 +363,10 @@ TEST(GeometryBadInput, eachHasOneClearMessageWithItsLine)
         {"b { type surfaceSolid;\n file garbage.stl; }",
          "cannot read surface file constant/triSurface/garbage.stl of region b: it holds no "
          "triangle (not a stl surface?)",
+         5},
+        {"b { type surfaceSolid;\n file part.iges; }",
+         "cannot read surface file constant/triSurface/part.iges of region b: its extension is "
+         "not one of .stl, .obj, .vtp, .vtk",
          5},
         {"b { type surfaceFluid;\n file open.stl; }",
          "surface constant/triSurface/open.stl of region b is not closed: 3 open edge(s), the "
