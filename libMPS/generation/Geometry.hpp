@@ -8,6 +8,7 @@
 #include "generation/Lattice.hpp"
 #include "generation/Region.hpp"
 
+#include <filesystem>
 #include <limits>
 #include <vector>
 
@@ -30,6 +31,10 @@ public:
     /// The enclosed volume (area in 2-D); 0 for an open surface.
     virtual scalar volume() const = 0;
     virtual bool closed() const { return true; }
+    /// Write the surface as the region draws it (moved by its transform; in 2-D the cut by
+    /// the plane z = 0) to file as VTK XML PolyData; false for a shape that has no such
+    /// surface (only surfaces read from files write one). A FatalError if writing fails.
+    virtual bool writeVTK(const std::filesystem::path& /*file*/) const { return false; }
 
     static constexpr scalar far = std::numeric_limits<scalar>::infinity();
 };

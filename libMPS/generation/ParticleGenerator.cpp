@@ -187,7 +187,8 @@ ParticleSet ParticleGenerator::build()
 }
 
 ParticleSet generateParticles(const io::Dictionary& dict, scalar L0, int dimension, scalar rho,
-                              const Vector& g, std::ostream& log)
+                              const Vector& g, std::ostream& log,
+                              const std::filesystem::path& surfaceDirectory)
 {
     // other top-level entries are free: they hold $macro values used in the regions
     const io::Dictionary& regions = dict.subDict("regions");
@@ -262,6 +263,19 @@ ParticleSet generateParticles(const io::Dictionary& dict, scalar L0, int dimensi
     if (particles.count(ParticleType::fluid) == 0)
         regions.fatal("the regions make no fluid particle (is every fluidBox inside a solid?)",
                       regions.line());
+    if (!surfaceDirectory.empty())
+    {
+        // the surfaces of an earlier run (of regions since renamed or removed) go with it
+        std::error_code failed;
+        std::filesystem::remove_all(surfaceDirectory, failed);
+        if (failed)
+            throw FatalError("cannot remove the surfaces of an earlier run in \"" +
+                             surfaceDirectory.string() + "\": " + failed.message());
+        for (const auto& region : selected)
+            if (const auto file = region->writeSurface(surfaceDirectory))
+                log << "Wrote the surface of region " << region->name() << " as drawn: "
+                    << file->string() << "\n";
+    }
     return particles;
 }
 

@@ -6,6 +6,7 @@
 #include "io/Dictionary.hpp"
 #include "particles/ParticleSet.hpp"
 
+#include <filesystem>
 #include <iosfwd>
 
 namespace mps::generation {
@@ -91,8 +92,11 @@ private:
 };
 
 /// Build the particles of a createParticlesDict (its regions { } dictionary and the
-/// latticeOrigin); errors name the region and keyword.
+/// latticeOrigin); errors name the region and keyword. With a surfaceDirectory (createParticles:
+/// the case's VTK/surfaces), it is emptied and each surface region's surface written to it as
+/// drawn (<region>.vtp: moved by its transform, in 2-D the cut), once the particles are made.
 ParticleSet generateParticles(const io::Dictionary& dict, scalar L0, int dimension, scalar rho,
-                              const Vector& g, std::ostream& log);
+                              const Vector& g, std::ostream& log,
+                              const std::filesystem::path& surfaceDirectory = {});
 
 } // namespace mps::generation

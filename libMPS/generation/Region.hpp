@@ -55,6 +55,13 @@ public:
     /// Check the region's size against the case's container (its box): a surface region
     /// says when it looks drawn in other units.
     virtual void checkScale(const RegionBox& /*container*/) const {}
+    /// Write the surface the region was drawn from, as drawn, to <directory>/<name>.vtp (the
+    /// surface regions; the directory is made); returns the file written, none for the others.
+    virtual std::optional<std::filesystem::path> writeSurface(
+        const std::filesystem::path& /*directory*/) const
+    {
+        return std::nullopt;
+    }
 
     const io::Dictionary& dict() const { return dict_; }
     const word& name() const { return name_; }

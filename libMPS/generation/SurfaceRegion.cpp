@@ -1,6 +1,9 @@
 #include "generation/SurfaceRegion.hpp"
 
+#include "core/Error.hpp"
+
 #include <cmath>
+#include <filesystem>
 #include <ostream>
 #include <sstream>
 
@@ -85,6 +88,19 @@ void SurfaceRegion::checkScale(const RegionBox& container) const
             << std::lround(surface / tank) << " times the container (" << tank
             << " m): is it in millimetres? (transform { scale 0.001; })";
     dict().fatal(message.str(), dict().entry("file").line);
+}
+
+std::optional<std::filesystem::path> SurfaceRegion::writeSurface(
+    const std::filesystem::path& directory) const
+{
+    std::error_code failed;
+    std::filesystem::create_directories(directory, failed);
+    if (failed)
+        throw FatalError("cannot make the directory \"" + directory.string() +
+                         "\" for the surface of region " + name() + ": " + failed.message());
+    const std::filesystem::path file = directory / (name() + ".vtp");
+    if (!geometry().writeVTK(file)) return std::nullopt;
+    return file;
 }
 
 } // namespace mps::generation

@@ -7,6 +7,8 @@
 //                 of an open one;
 //   surfaceFluid  water filling a closed surface, or its part below fillLevel.
 // The log reports the surface: triangles, bounding box, closed or not, enclosed volume.
+// createParticles writes the surface as drawn (transformed; in 2-D the cut) to
+// VTK/surfaces/<region>.vtp, for paraMPS to show beside the particles.
 
 #include "generation/GeometryRegion.hpp"
 #include "generation/SurfaceGeometry.hpp"
@@ -18,6 +20,8 @@ class SurfaceRegion : public GeometryRegion
 public:
     SurfaceRegion(const io::Dictionary& dict, const word& name, const RegionSetup& setup);
     void checkScale(const RegionBox& container) const override;
+    std::optional<std::filesystem::path> writeSurface(
+        const std::filesystem::path& directory) const override;
 
 private:
     std::string file_;  ///< as the log and errors name it: constant/triSurface/<file>

@@ -1,4 +1,5 @@
-// createParticles: reads system/createParticlesDict and writes the initial particles to 0/.
+// createParticles: reads system/createParticlesDict and writes the initial particles to 0/,
+// and the surfaces of the surface regions as drawn to VTK/surfaces/<region>.vtp (for paraMPS).
 
 #include "core/ArgList.hpp"
 #include "core/Error.hpp"
@@ -37,7 +38,8 @@ int main(int argc, char* argv[])
         std::cout << "Creating particles with L0 = " << properties.L0 << " m in "
                   << properties.dimension << "-D\n";
         const mps::ParticleSet particles = mps::generation::generateParticles(
-            dict, properties.L0, properties.dimension, properties.rho, properties.g, std::cout);
+            dict, properties.L0, properties.dimension, properties.rho, properties.g, std::cout,
+            caseDir.root() / "VTK" / "surfaces");
 
         std::cout << "Particles: " << particles.count(mps::ParticleType::fluid) << " fluid, "
                   << particles.count(mps::ParticleType::wall) << " wall, "

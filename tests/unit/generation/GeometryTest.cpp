@@ -1,6 +1,6 @@
 // Regions from surfaces and shapes: an STL box against the same solidBox, the volume of
 // spheres and cylinders on the lattice, transforms, the 2-D cut of a 3-D surface, containers
-// and beds given as surfaces, and each bad input's message.
+// and beds given as surfaces, the surfaces written as drawn, and each bad input's message.
 
 #include "core/Error.hpp"
 #include "generation/ParticleGenerator.hpp"
@@ -10,10 +10,12 @@
 #include <gtest/gtest.h>
 
 #include <vtkCellArray.h>
+#include <vtkIdList.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSTLWriter.h>
 #include <vtkSmartPointer.h>
+#include <vtkXMLPolyDataReader.h>
 
 #include <algorithm>
 #include <cmath>
@@ -45,13 +47,14 @@ struct Generated
     std::string log;
 };
 
-Generated generate(const fs::path& dir, const std::string& text, scalar L0, int dimension)
+Generated generate(const fs::path& dir, const std::string& text, scalar L0, int dimension,
+                   const fs::path& surfaceDirectory = {})
 {
     const io::Dictionary d = io::Dictionary::parse(text, (dir / "system" / "createParticlesDict").string(),
                                                    "system/createParticlesDict");
     std::ostringstream log;
     const Vector g = dimension == 2 ? Vector(0, -9.81, 0) : Vector(0, 0, -9.81);
-    Generated out{generation::generateParticles(d, L0, dimension, 1000, g, log), ""};
+    Generated out{generation::generateParticles(d, L0, dimension, 1000, g, log, surfaceDirectory), ""};
     out.log = log.str();
     return out;
 }
@@ -204,6 +207,131 @@ TEST(SurfaceRegion, theTwoDimensionalCutOfAThreeDimensionalBoxIsTheTwoDimensiona
     EXPECT_NE(cut.log.find("cut by the plane z = 0: bounding box (0.2 0) (0.5 0.3), area 0.09 m^2"),
               std::string::npos)
         << cut.log;
+}
+
+namespace {
+
+/// The triangles of the L-shaped prism: the polygon (0 0) (0.4 0) (0.4 0.1) (0.1 0.1) (0.1 0.3)
+/// (0 0.3) (area 0.06 m^2, concave at (0.1 0.1)) from z = -0.5 to 0.5, facing out; each cap a
+/// fan from the concave corner, which sees the whole polygon.
+std::vector<Triangle> lPrism()
+{
+    const std::vector<Vector> profile{{0, 0, 0}, {0.4, 0, 0}, {0.4, 0.1, 0},
+                                      {0.1, 0.1, 0}, {0.1, 0.3, 0}, {0, 0.3, 0}};
+    const Vector low(0, 0, -0.5), high(0, 0, 0.5);
+    std::vector<Triangle> t;
+    for (std::size_t k = 0; k < profile.size(); ++k)
+    {
+        const Vector& a = profile[k];
+        const Vector& b = profile[(k + 1) % profile.size()];
+        t.push_back({a + low, b + low, b + high});
+        t.push_back({a + low, b + high, a + high});
+    }
+    for (std::size_t k = 4; k < 3 + profile.size(); ++k)
+    {
+        const Vector& corner = profile[3];
+        const Vector& a = profile[k % profile.size()];
+        const Vector& b = profile[(k + 1) % profile.size()];
+        t.push_back({corner + low, b + low, a + low});
+        t.push_back({corner + high, a + high, b + high});
+    }
+    return t;
+}
+
+struct WrittenSurface
+{
+    vtkSmartPointer<vtkPolyData> data;
+    scalar triangleArea = 0;  ///< of its polygons
+    std::vector<Vector> centroids;  ///< of its polygons
+};
+
+WrittenSurface readVtp(const fs::path& file)
+{
+    auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    reader->SetFileName(file.c_str());
+    reader->Update();
+    WrittenSurface out;
+    out.data = reader->GetOutput();
+    vtkCellArray* polys = out.data->GetPolys();
+    auto ids = vtkSmartPointer<vtkIdList>::New();
+    polys->InitTraversal();
+    while (polys->GetNextCell(ids))
+    {
+        EXPECT_EQ(ids->GetNumberOfIds(), 3);
+        double p[3][3];
+        for (int v = 0; v < 3; ++v) out.data->GetPoint(ids->GetId(v), p[v]);
+        const Vector a(p[0][0], p[0][1], p[0][2]), b(p[1][0], p[1][1], p[1][2]),
+            c(p[2][0], p[2][1], p[2][2]);
+        out.triangleArea += 0.5 * (b - a).cross(c - a).norm();
+        out.centroids.push_back((a + b + c) / 3);
+    }
+    return out;
+}
+
+} // namespace
+
+TEST(SurfaceRegion, eachSurfaceIsWrittenAsDrawnTransformedAndIn2DCut)
+{
+    const fs::path dir = caseDir("written");
+    const fs::path surfaces = dir / "VTK" / "surfaces";
+    writeStl(dir / "constant" / "triSurface" / "l.stl", lPrism(), false);
+    const std::string regions =
+        "regions { " + water2D +
+        "l { type surfaceSolid; file l.stl; transform { translate (0.3 0.1 0); } } }";
+    // a surface of an earlier run, of a region since removed: not left beside the new ones
+    fs::create_directories(surfaces);
+    std::ofstream(surfaces / "old.vtp") << "stale";
+
+    // 2-D: the cut, an L moved by (0.3 0.1), as one closed line of its 6 corners and filled
+    // with triangles that cover the L (0.06 m^2) and lie inside it, concave corner and all
+    const auto twoD = generate(dir, regions, 0.02, 2, surfaces);
+    EXPECT_FALSE(fs::exists(surfaces / "old.vtp"));
+    ASSERT_TRUE(fs::exists(surfaces / "l.vtp"));
+    EXPECT_NE(twoD.log.find("Wrote the surface of region l as drawn: " + (surfaces / "l.vtp").string()),
+              std::string::npos)
+        << twoD.log;
+    const WrittenSurface cut = readVtp(surfaces / "l.vtp");
+    ASSERT_EQ(cut.data->GetNumberOfLines(), 1);
+    auto ids = vtkSmartPointer<vtkIdList>::New();
+    cut.data->GetLines()->InitTraversal();
+    cut.data->GetLines()->GetNextCell(ids);
+    ASSERT_GE(ids->GetNumberOfIds(), 7);  // the corners, perhaps points on the edges, closed
+    EXPECT_EQ(ids->GetId(0), ids->GetId(ids->GetNumberOfIds() - 1));
+    double bounds[6];
+    cut.data->GetBounds(bounds);
+    EXPECT_NEAR(bounds[0], 0.3, 1e-6);
+    EXPECT_NEAR(bounds[1], 0.7, 1e-6);
+    EXPECT_NEAR(bounds[2], 0.1, 1e-6);
+    EXPECT_NEAR(bounds[3], 0.4, 1e-6);
+    EXPECT_EQ(bounds[4], 0.0);
+    EXPECT_EQ(bounds[5], 0.0);
+    EXPECT_NEAR(cut.triangleArea, 0.06, 1e-6);
+    for (const Vector& c : cut.centroids)
+    {
+        const Vector q = c - Vector(0.3, 0.1, 0);
+        EXPECT_TRUE(q.y() < 0.1 || q.x() < 0.1) << "a triangle outside the L at " << c.transpose();
+    }
+
+    // 3-D: the triangles moved, all of them (20)
+    const auto threeD = generate(dir, "regions { " + water3D +
+                                          "l { type surfaceSolid; file l.stl; transform { translate (0.3 0.1 0.6); } } }",
+                                 0.05, 3, surfaces);
+    const WrittenSurface prism = readVtp(surfaces / "l.vtp");
+    EXPECT_EQ(prism.data->GetNumberOfPolys(), 20);
+    prism.data->GetBounds(bounds);
+    EXPECT_NEAR(bounds[0], 0.3, 1e-6);
+    EXPECT_NEAR(bounds[3], 0.4, 1e-6);
+    EXPECT_NEAR(bounds[4], 0.1, 1e-6);
+    EXPECT_NEAR(bounds[5], 1.1, 1e-6);
+
+    // no directory given (every other test here), none written; no surface region, none left
+    const fs::path plain = caseDir("notWritten");
+    generate(plain, "regions { " + water2D + "b { type solidBox; min (0.2 0 0); max (0.3 0.1 0); } }",
+             0.02, 2);
+    EXPECT_FALSE(fs::exists(plain / "VTK"));
+    generate(dir, "regions { " + water2D + "b { type solidBox; min (0.2 0 0); max (0.3 0.1 0); } }",
+             0.02, 2, surfaces);
+    EXPECT_FALSE(fs::exists(surfaces / "l.vtp"));
 }
 
 TEST(ShapeRegion, aSphereAndACylinderHoldTheirVolumeWithinOnePercentAtDOverForty)
