@@ -1,6 +1,7 @@
 // paraMPS: the state file it writes for a case names the case's series, colours the fluid by
-// p over a sensible range, shows the walls in grey and sets a 2-D camera; where ParaView and
-// Xvfb are installed, ParaView loads it without an error.
+// p over a sensible range, shows the walls in grey, the surfaces createParticles drew
+// (VTK/surfaces) semi-transparent, and sets a 2-D camera; where ParaView and Xvfb are
+// installed, ParaView loads it without an error.
 
 #include "CaseRunner.hpp"
 
@@ -55,7 +56,18 @@ std::vector<std::string> factValues(const std::string& facts, const std::string&
     return {};
 }
 
-/// The hydrostatic tutorial, coarse, run to 0.2 s: VTK/paraMPS.pvd with 0, 0.1 and 0.2.
+/// The facts of a state file (pvsmFacts.py), its log in the state's directory.
+test::CommandResult stateFacts(const fs::path& state)
+{
+    return test::runCommand("/usr/bin/python3 " +
+                                quoted(sourceDir / "tests" / "regression" / "pvsmFacts.py") + " " +
+                                quoted(state),
+                            state.parent_path() / "log.pvsmFacts");
+}
+
+/// The hydrostatic tutorial, coarse, run to 0.2 s: VTK/paraMPS.pvd with 0, 0.1 and 0.2. The
+/// CIEMito flume, coarse (as regression.ciemitoFlume), its 0/ as VTK/paraMPS-surfaces.pvd and
+/// its structure as createParticles drew it, VTK/surfaces/structure.vtp.
 class RegressionParaMPS : public ::testing::Test
 {
 protected:
@@ -65,20 +77,32 @@ protected:
         solved_ = test::runApplication(caseDir_, "createParticles") == 0 &&
                   test::runApplication(caseDir_, "mpsFoam") == 0;
         written_ = paraMPS(caseDir_, "-case " + quoted(caseDir_) + " -stateOnly");
-        facts_ = test::runCommand("/usr/bin/python3 " +
-                                      quoted(sourceDir / "tests" / "regression" / "pvsmFacts.py") +
-                                      " " + quoted(stateFile()),
-                                  caseDir_ / "log.pvsmFacts");
+        facts_ = stateFacts(stateFile());
+
+        flume_ = test::copyTutorial("ciemitoFlume", "paraMPS-surfaces");
+        test::setEntry(flume_ / "constant" / "particleProperties", "L0", "0.02");
+        const fs::path dict = flume_ / "system" / "createParticlesDict";
+        test::setEntry(dict, "pistonFace", "1.04");
+        test::setEntry(dict, "depth", "0.30");
+        test::setEntry(dict, "tankHeight", "0.56");
+        flumeCreated_ = test::runApplication(flume_, "createParticles") == 0 &&
+                        test::runApplication(flume_, "mpsToVTK") == 0;
+        flumeWritten_ = paraMPS(flume_, "-case " + quoted(flume_) + " -stateOnly");
+        flumeFacts_ = stateFacts(flumeState());
     }
     static fs::path stateFile() { return caseDir_ / "paraMPS.pvsm"; }
+    static fs::path flumeState() { return flume_ / "paraMPS-surfaces.pvsm"; }
 
-    static fs::path caseDir_;
-    static bool solved_;
-    static test::CommandResult written_, facts_;
+    static fs::path caseDir_, flume_;
+    static bool solved_, flumeCreated_;
+    static test::CommandResult written_, facts_, flumeWritten_, flumeFacts_;
 };
 fs::path RegressionParaMPS::caseDir_;
+fs::path RegressionParaMPS::flume_;
 bool RegressionParaMPS::solved_ = false;
+bool RegressionParaMPS::flumeCreated_ = false;
 test::CommandResult RegressionParaMPS::written_, RegressionParaMPS::facts_;
+test::CommandResult RegressionParaMPS::flumeWritten_, RegressionParaMPS::flumeFacts_;
 
 } // namespace
 
@@ -139,6 +163,49 @@ TEST_F(RegressionParaMPS, stateShowsFluidByPressureWallsInGreyFromPlusZAtTheLate
     EXPECT_TRUE(hasLine(facts, "AnimationScene PlayMode|2")); // snap to the written times
 }
 
+TEST_F(RegressionParaMPS, stateShowsTheSurfacesCreateParticlesDrewSemiTransparent)
+{
+    ASSERT_TRUE(flumeCreated_) << test::readText(flume_ / "log.createParticles");
+    ASSERT_EQ(flumeWritten_.status, 0) << flumeWritten_.output;
+    EXPECT_NE(flumeWritten_.output.find("; surfaces structure.vtp\n"), std::string::npos)
+        << flumeWritten_.output;
+    ASSERT_EQ(flumeFacts_.status, 0) << flumeFacts_.output;
+    const std::string& facts = flumeFacts_.output;
+    // the structure as drawn (moved onto the case's plane and cut), not the STL in its frame
+    EXPECT_TRUE(hasLine(facts, "XMLPolyDataReader FileName|" +
+                                   (flume_ / "VTK" / "surfaces" / "structure.vtp").string()))
+        << facts;
+    EXPECT_TRUE(hasLine(facts, "registered sources structure.vtp")) << facts;
+    EXPECT_TRUE(hasLine(facts, "GeometryRepresentation Representation|Surface")) << facts;
+    EXPECT_TRUE(hasLine(facts, "GeometryRepresentation Opacity|0.4")) << facts;
+    EXPECT_TRUE(hasLine(facts, "GeometryRepresentation DiffuseColor|0.85|0.65|0.4")) << facts;
+    EXPECT_EQ(facts.find("dangling"), std::string::npos) << facts;
+    // shown in the view: fluid, walls, the surface and the colour legend
+    EXPECT_EQ(factValues(facts, "RenderView Representations").size(), 4u) << facts;
+    // the hydrostatic tank has no surface: none loaded
+    EXPECT_EQ(facts_.output.find("XMLPolyDataReader"), std::string::npos) << facts_.output;
+    EXPECT_EQ(factValues(facts_.output, "RenderView Representations").size(), 3u);
+    EXPECT_EQ(written_.output.find("surface"), std::string::npos) << written_.output;
+}
+
+TEST_F(RegressionParaMPS, surfaceFilesNotYetDrawnAreNamedWithWhatToRun)
+{
+    ASSERT_TRUE(flumeCreated_);
+    // the case as one set up before createParticles wrote the surfaces
+    const fs::path bare = test::copyTutorial("ciemitoFlume", "paraMPS-undrawn");
+    fs::copy(flume_ / "VTK", bare / "VTK", fs::copy_options::recursive);
+    fs::rename(bare / "VTK" / "paraMPS-surfaces.pvd", bare / "VTK" / "paraMPS-undrawn.pvd");
+    fs::remove_all(bare / "VTK" / "surfaces");
+    const auto result = paraMPS(bare, "-case " + quoted(bare) + " -stateOnly");
+    ASSERT_EQ(result.status, 0) << result.output;
+    EXPECT_NE(result.output.find("\nparaMPS: constant/triSurface holds 1 surface file(s) but "
+                                 "VTK/surfaces none: run createParticles to draw them"),
+              std::string::npos)
+        << result.output;
+    EXPECT_EQ(test::readText(bare / "paraMPS-undrawn.pvsm").find("XMLPolyDataReader"),
+              std::string::npos);
+}
+
 TEST_F(RegressionParaMPS, timeOptionPicksTheNearestWrittenTime)
 {
     ASSERT_TRUE(solved_);
@@ -186,16 +253,21 @@ TEST_F(RegressionParaMPS, paraviewLoadsTheStateWithoutAnError)
             .status != 0)
         GTEST_SKIP() << "paraview or xvfb-run not installed (README: ParaView)";
     ASSERT_EQ(written_.status, 0) << written_.output;
-    // an empty test script: ParaView loads the state, plays nothing and exits
+    ASSERT_EQ(flumeWritten_.status, 0) << flumeWritten_.output;
+    // an empty test script: ParaView loads the state, plays nothing and exits; the particles
+    // alone, and with a surface
     const fs::path script = caseDir_ / "noEvents.xml";
     std::ofstream(script) << "<?xml version=\"1.0\" ?>\n<pqevents>\n</pqevents>\n";
-    const auto result =
-        test::runCommand("timeout 300 xvfb-run -a paraview --dr --state=" + quoted(stateFile()) +
-                             " --test-script=" + quoted(script) + " --exit",
-                         caseDir_ / "log.paraview");
-    EXPECT_EQ(result.status, 0) << result.output;
-    EXPECT_NE(result.output.find("is finished. Success =  true"), std::string::npos)
-        << result.output;
-    EXPECT_EQ(result.output.find("ERR|"), std::string::npos) << result.output;
-    EXPECT_EQ(result.output.find("WARN|"), std::string::npos) << result.output;
+    for (const fs::path& state : {stateFile(), flumeState()})
+    {
+        const auto result =
+            test::runCommand("timeout 300 xvfb-run -a paraview --dr --state=" + quoted(state) +
+                                 " --test-script=" + quoted(script) + " --exit",
+                             state.parent_path() / "log.paraview");
+        EXPECT_EQ(result.status, 0) << state << result.output;
+        EXPECT_NE(result.output.find("is finished. Success =  true"), std::string::npos)
+            << state << result.output;
+        EXPECT_EQ(result.output.find("ERR|"), std::string::npos) << state << result.output;
+        EXPECT_EQ(result.output.find("WARN|"), std::string::npos) << state << result.output;
+    }
 }
