@@ -39,7 +39,8 @@ fs::path copyTutorialWithScripts(const std::string& tutorial, const std::string&
 
 TEST(RegressionTutorialEnvironment, copiedTutorialWithoutTheEnvironmentSaysWhatItNeeds)
 {
-    for (const std::string tutorial : {"hydrostatic", "damBreak", "damBreakWithObstacle"})
+    for (const std::string tutorial :
+         {"hydrostatic", "damBreak", "damBreakWithObstacle", "ciemitoFlume"})
         for (const std::string script : {"Allrun", "Allclean"})
         {
             const fs::path copy = copyTutorialWithScripts(tutorial, "noEnvironment-" + tutorial);
