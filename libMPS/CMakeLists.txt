@@ -93,7 +93,8 @@ target_link_libraries(MPS
     PRIVATE ${VTK_LIBRARIES} ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY} ${HYPRE_LIBRARY}
             MPI::MPI_CXX)
 # the region types of createParticlesDict: one file each, registered under their word
-# (the surfaces of constant/triSurface read, cut and queried with VTK: generation/SurfaceGeometry)
+# (the surfaces of constant/triSurface read, cut, queried and written as drawn with VTK:
+# generation/SurfaceGeometry)
 target_sources(MPS PRIVATE generation/ParticleGenerator.cpp generation/Region.cpp
                            generation/Lattice.cpp generation/Transform.cpp generation/Geometry.cpp
                            generation/GeometryRegion.cpp generation/PolygonGeometry.cpp

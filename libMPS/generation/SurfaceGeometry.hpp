@@ -4,7 +4,8 @@
 // the parity of the surface's crossings along its lattice row (one ray a row, VTK's OBB tree),
 // and its distance to the surface is VTK's cell locator's; an open surface's inside is behind
 // the facet nearest to the site. In 2-D the surface is first cut by the case's plane z = 0
-// (VTK's cutter), and the loops of the cut are a PolygonGeometry.
+// (VTK's cutter), and the loops of the cut are a PolygonGeometry. Either writes itself as
+// drawn (Geometry::writeVTK) with VTK's XML PolyData writer.
 
 #include "generation/Geometry.hpp"
 #include "generation/Transform.hpp"

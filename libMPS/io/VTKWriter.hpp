@@ -2,7 +2,8 @@
 // ParaView output: one binary .vtp (VTK XML PolyData) per write, and a .pvd collection that
 // ParaView opens as one time series; in a decomposed run (mpsFoam -parallel) each rank writes
 // its particles as one piece and the .pvd names a .pvtp summary of the pieces, which ParaView
-// opens as one dataset. The only file in libMPS that includes VTK.
+// opens as one dataset. With generation/SurfaceGeometry.cpp (the surfaces of createParticlesDict,
+// read and written as drawn) the only file in libMPS that includes VTK.
 
 #include "parallel/Communicator.hpp"
 #include "particles/ParticleSet.hpp"
