@@ -3,8 +3,10 @@
 // legacy VTK), moved by the region's transform. In 3-D, a site is inside a closed surface by
 // the parity of the surface's crossings along its lattice row (one line a row, through the
 // facets VTK's cell locator finds along it), and its distance to the surface is the cell
-// locator's; an open surface's inside is behind the facet nearest to the site. In 2-D the surface is first cut by the case's plane z = 0
-// (VTK's cutter), and the loops of the cut are a PolygonGeometry.
+// locator's; an open surface's inside is behind the facet nearest to the site. In 2-D the
+// surface is first cut by the case's plane z = 0 (VTK's cutter), and the loops of the cut are
+// a PolygonGeometry. Either writes itself as drawn (Geometry::writeVTK) with VTK's XML
+// PolyData writer.
 
 #include "generation/Geometry.hpp"
 #include "generation/Transform.hpp"
