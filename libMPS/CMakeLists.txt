@@ -102,4 +102,9 @@ target_sources(MPS PRIVATE generation/ParticleGenerator.cpp generation/Region.cp
                            generation/FluidBox.cpp generation/Tank.cpp generation/SolidBox.cpp
                            generation/SurfaceRegion.cpp generation/Cylinder.cpp
                            generation/Sphere.cpp generation/Polygon.cpp)
+# prescribed rigid motions (solidBodyMotionFunction words), one file each
+target_sources(MPS PRIVATE motion/RigidMotion.cpp motion/MotionFunction.cpp
+                           motion/LinearMotion.cpp motion/RotatingMotion.cpp
+                           motion/OscillatingLinearMotion.cpp motion/OscillatingRotatingMotion.cpp
+                           motion/MultiMotion.cpp)
 vtk_module_autoinit(TARGETS MPS MODULES ${VTK_LIBRARIES})
