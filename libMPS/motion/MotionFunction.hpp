@@ -10,6 +10,8 @@
 //                                |amplitude| sin(omega t) about amplitude's direction
 //     multiMotion                the motions of its sub-dictionaries, each applied after the
 //                                one before (OpenFOAM's multiMotion)
+//     tabulated6DoFMotion        CofG, timeDataFileName, outOfBounds: displacement and angles
+//                                from a table (OpenFOAM's format or CSV; Tabulated6DoFMotion.cpp)
 // Angles in 2-D turn about the normal of the case's plane, the z axis.
 
 #include "io/SelectionTable.hpp"
