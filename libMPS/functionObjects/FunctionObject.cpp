@@ -1,7 +1,11 @@
 #include "functionObjects/FunctionObject.hpp"
 
+#include "core/Error.hpp"
+
 #include <algorithm>
 #include <iostream>
+#include <limits>
+#include <sstream>
 
 namespace mps::functionObjects {
 
@@ -17,7 +21,53 @@ FunctionObject::FunctionObject(const io::Dictionary& dict, const word& name, con
 
 void FunctionObject::execute(const ParticleSet& particles, bool solutionWritten)
 {
-    if (schedule_.due(run_.time.value(), run_.time.timeIndex(), solutionWritten)) write(particles);
+    if (!schedule_.due(run_.time.value(), run_.time.timeIndex(), solutionWritten)) return;
+    warnOfPointsOutside(particles);
+    write(particles);
+}
+
+void FunctionObject::setPoints(std::vector<Vector> points, std::string what,
+                               const io::Dictionary& dict, const std::string& keyword,
+                               int ignoredAxis)
+{
+    points_ = {std::move(points), std::move(what), dict.file(), dict.entry(keyword).line,
+               ignoredAxis, false};
+}
+
+void FunctionObject::warnOfPointsOutside(const ParticleSet& particles)
+{
+    if (points_.checked || points_.points.empty()) return;
+    points_.checked = true;
+    // the box of every active particle, over the ranks
+    std::vector<scalar> low(3, std::numeric_limits<scalar>::max()), high(3, -std::numeric_limits<scalar>::max());
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (particles.type[i] == ParticleType::inactive) continue;
+        for (int d = 0; d < 3; ++d)
+        {
+            low[d] = std::min(low[d], particles.position[i][d]);
+            high[d] = std::max(high[d], particles.position[i][d]);
+        }
+    }
+    for (scalar& v : low) v = -v;
+    low = run_.comm.max(std::move(low));
+    for (scalar& v : low) v = -v;
+    high = run_.comm.max(std::move(high));
+    if (!writesOutput()) return;
+    for (std::size_t k = 0; k < points_.points.size(); ++k)
+    {
+        const Vector& p = points_.points[k];
+        bool outside = false;
+        for (int d = 0; d < 3; ++d)
+            if (d != points_.ignoredAxis && (p[d] < low[d] || p[d] > high[d])) outside = true;
+        if (!outside) continue;
+        std::ostringstream message;
+        message << points_.what << " " << k << " of " << name() << " at (" << p.x() << " " << p.y()
+                << " " << p.z() << ") lies outside every particle (they span (" << low[0] << " "
+                << low[1] << " " << low[2] << ") to (" << high[0] << " " << high[1] << " "
+                << high[2] << ")): there is nothing there to sample";
+        ioWarning(message.str(), points_.file, points_.line);
+    }
 }
 
 std::filesystem::path FunctionObject::directory() const
@@ -58,7 +108,11 @@ void FunctionObjectList::execute(const ParticleSet& particles, bool solutionWrit
 
 void FunctionObjectList::write(const ParticleSet& particles)
 {
-    for (auto& object : objects_) object->write(particles);
+    for (auto& object : objects_)
+    {
+        object->warnOfPointsOutside(particles);
+        object->write(particles);
+    }
 }
 
 } // namespace mps::functionObjects

@@ -51,12 +51,20 @@ public:
     /// Record the current state (one row of output), due or not: on every rank from the
     /// particles it owns (a collective in a decomposed run), written by rank 0.
     virtual void write(const ParticleSet& particles) = 0;
+    /// Once, at the first write, on every rank: a warning (the entry's file and line) for each
+    /// point outside the box of all the particles (walls and dummies included; the component
+    /// ignoredAxis, a gauge's vertical, left out): it can only ever record nothing.
+    void warnOfPointsOutside(const ParticleSet& particles);
 
 protected:
     /// Whether this rank writes the output files (rank 0, or the one rank of a serial run).
     bool writesOutput() const { return run_.comm.master(); }
     /// postProcessing/<name>/<startTime>/, created on first use (by the rank that writes).
     std::filesystem::path outputDirectory() const;
+    /// The points the object samples (probes, sensors, gauges; what names one in the log) and
+    /// the entry that gives them, checked at the first write: see warnOfPointsOutside.
+    void setPoints(std::vector<Vector> points, std::string what, const io::Dictionary& dict,
+                   const std::string& keyword, int ignoredAxis = -1);
 
     const RunInfo& run_;
 
@@ -66,6 +74,13 @@ private:
 
     word name_;
     io::WriteSchedule schedule_;
+    struct Points
+    {
+        std::vector<Vector> points;
+        std::string what, file;
+        int line = 0, ignoredAxis = -1;
+        bool checked = false;
+    } points_;
 };
 
 /// The function objects by type, constructed from their entry, its name and the run.

@@ -48,6 +48,7 @@ PressureSensor::PressureSensor(const io::Dictionary& dict, const word& name, con
     dict.checkKeywords({"type", "writeControl", "writeInterval", "sensors", "normal", "size",
                         "depth"});
     sensors_ = dict.get<std::vector<Vector>>("sensors");
+    setPoints(sensors_, "sensor", dict, "sensors");
     normal_ = dict.get<Vector>("normal");
     if (run.kernel.dimension() == 2) normal_.z() = 0;
     if (normal_.norm() == 0)

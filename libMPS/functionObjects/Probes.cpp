@@ -30,6 +30,7 @@ Probes::Probes(const io::Dictionary& dict, const word& name, const RunInfo& run)
     dict.checkKeywords({"type", "writeControl", "writeInterval", "fields", "probeLocations",
                         "radius"});
     locations_ = dict.get<std::vector<Vector>>("probeLocations");
+    setPoints(locations_, "probe", dict, "probeLocations");
     fields_ = dict.getOrDefault<std::vector<word>>("fields", {"p"});
     for (const auto& f : fields_)
         if (f != "p" && f != "U")

@@ -22,6 +22,8 @@ WaterHeight::WaterHeight(const io::Dictionary& dict, const word& name, const Run
     else
         for (const Vector& r : dict.get<std::vector<Vector>>("gauges"))
             gauges_.push_back(Vector(r.x(), r.y(), 0));
+    // a gauge is a vertical line: its height is not checked
+    setPoints(gauges_, "gauge", dict, "gauges", dimension_ == 2 ? 1 : 2);
     floor_ = dict.getOrDefault<scalar>("floor", 0);
     minNumberDensity_ = dict.getOrDefault<scalar>("minNumberDensity", 0.5) * run.kernel.n0();
     if (!writesOutput()) return;

@@ -277,3 +277,26 @@ TEST(FunctionObjectSelection, onlyTheNamedEntryOrAnErrorListingTheNames)
               "\"system/controlDict/functions\"\n\nValid function object words are :\n2\n(\n"
               "    front\n    stats\n)\n");
 }
+
+TEST(FunctionObjectPoints, aProbeSensorOrGaugeOutsideEveryParticleIsWarnedOfOnce)
+{
+    // the particles: a 6 x 8 block at L0 = 0.01 m, (0 0) to (0.05 0.07); a probe inside, one
+    // beyond the block in x; a gauge above the block (its height not checked) and one beside it
+    FunctionObjectCase c("pointsOutside",
+                         "    p { type probes; probeLocations ((0.02 0.02 0) (0.3 0.02 0)); }\n"
+                         "    h { type waterHeight; gauges (0.03 -0.2); }\n");
+    functionObjects::FunctionObjectList list(c.controlDict, c.run);
+    const ParticleSet particles = test::lattice(6, 8, 0.01);
+    testing::internal::CaptureStderr();
+    list.write(particles);
+    list.write(particles);
+    const std::string said = testing::internal::GetCapturedStderr();
+    const std::string file = (c.caseDir.root() / "system" / "controlDict").string();
+    EXPECT_EQ(said,
+              "\n--> WARNING: probe 1 of p at (0.3 0.02 0) lies outside every particle (they span "
+              "(0 0 0) to (0.05 0.07 0)): there is nothing there to sample\n    file: " + file +
+                  ", line 8\n\n"
+              "\n--> WARNING: gauge 1 of h at (-0.2 0 0) lies outside every particle (they span "
+              "(0 0 0) to (0.05 0.07 0)): there is nothing there to sample\n    file: " + file +
+                  ", line 9\n\n");
+}
