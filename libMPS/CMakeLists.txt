@@ -84,6 +84,7 @@ add_library(MPS SHARED
     functionObjects/PressureSensor.cpp
     functionObjects/SurgeFront.cpp
     functionObjects/WaterHeight.cpp
+    functionObjects/Forces.cpp
 )
 target_include_directories(MPS PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(MPS PRIVATE ${CHOLMOD_INCLUDE_DIR})
@@ -98,7 +99,7 @@ target_link_libraries(MPS
 target_sources(MPS PRIVATE generation/ParticleGenerator.cpp generation/Region.cpp
                            generation/Lattice.cpp generation/Transform.cpp generation/Geometry.cpp
                            generation/GeometryRegion.cpp generation/PolygonGeometry.cpp
-                           generation/SurfaceGeometry.cpp
+                           generation/SurfaceGeometry.cpp generation/ParticleRegions.cpp
                            generation/FluidBox.cpp generation/Tank.cpp generation/SolidBox.cpp
                            generation/SurfaceRegion.cpp generation/Cylinder.cpp
                            generation/Sphere.cpp generation/Polygon.cpp)

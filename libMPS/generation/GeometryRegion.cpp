@@ -78,8 +78,10 @@ void GeometryRegion::addTo(ParticleGenerator& generator) const
     RegionBox box = grown(geometry_->bounds(), role_ == Role::wall ? band : 0.0, dimension);
     if (fillLevel_) box.max[up] = std::min(box.max[up], *fillLevel_);
     const word type = dict().get<word>("type");
-    generator.beginRegion({name(), type, 0, 0, 0, role_ == Role::solid,
-                           role_ == Role::fluid && fillLevel_.has_value()});
+    generator.beginRegion({.name = name(),
+                           .type = type,
+                           .solid = role_ == Role::solid,
+                           .fillsAroundSolids = role_ == Role::fluid && fillLevel_.has_value()});
 
     const SiteRange range = lattice.sitesWithin(box.min, box.max);
     if (range.empty(dimension)) return;

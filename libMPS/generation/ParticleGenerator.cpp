@@ -66,7 +66,7 @@ std::array<long, 3> ParticleGenerator::cellCount(const Vector& min, const Vector
 void ParticleGenerator::addFluidBox(const word& name, const Vector& min, const Vector& max,
                                     const Vector& velocity, bool hydrostatic, scalar rho, scalar g)
 {
-    beginRegion({name, "fluidBox", 0, 0, 0, false, true});
+    beginRegion({.name = name, .type = "fluidBox", .fillsAroundSolids = true});
     const auto n = cellCount(min, max);
     const SiteIndex first = firstSite(min);
     const int up = verticalAxis(lattice_.dimension);
@@ -83,7 +83,7 @@ void ParticleGenerator::addFluidBox(const word& name, const Vector& min, const V
 void ParticleGenerator::addTank(const word& name, const Vector& min, const Vector& max,
                                 bool openTop, int wallLayers, int dummyLayers)
 {
-    beginRegion({name, "tank"});
+    beginRegion({.name = name, .type = "tank"});
     const auto n = cellCount(min, max);
     const SiteIndex first = firstSite(min);
     const int dimension = lattice_.dimension;
@@ -113,7 +113,7 @@ void ParticleGenerator::addTank(const word& name, const Vector& min, const Vecto
 void ParticleGenerator::addSolidBox(const word& name, const Vector& min, const Vector& max,
                                     int wallLayers)
 {
-    beginRegion({name, "solidBox", 0, 0, 0, true});
+    beginRegion({.name = name, .type = "solidBox", .solid = true});
     const auto n = cellCount(min, max);
     const SiteIndex first = firstSite(min);
     for (long k = 0; k < n[2]; ++k)
@@ -137,6 +137,7 @@ ParticleSet ParticleGenerator::build()
     ParticleSet out;
     removedFluid_ = removedBoundary_ = 0;
     solidOverlaps_.clear();
+    for (RegionCount& region : regions_) region.kept = {};
     for (ParticleType type : {ParticleType::wall, ParticleType::dummy})
         for (std::size_t i = 0; i < candidates_.size(); ++i)
         {
@@ -147,6 +148,7 @@ ParticleSet ParticleGenerator::build()
                 ++removedBoundary_;
                 continue;
             }
+            regions_[c.region].kept.note(type, static_cast<label>(out.size()));
             out.add(lattice_.site(c.site), type, 0);
         }
     // a fluid particle at a boundary particle's site is removed, as is a second fluid one
@@ -178,6 +180,7 @@ ParticleSet ParticleGenerator::build()
             ++removedFluid_;
             continue;
         }
+        regions_[c.region].kept.note(ParticleType::fluid, static_cast<label>(out.size()));
         out.add(lattice_.site(c.site), ParticleType::fluid, 0);
         out.velocity.back() = c.velocity;
         out.pressure.back() = c.pressure;
@@ -188,7 +191,8 @@ ParticleSet ParticleGenerator::build()
 
 ParticleSet generateParticles(const io::Dictionary& dict, scalar L0, int dimension, scalar rho,
                               const Vector& g, std::ostream& log,
-                              const std::filesystem::path& surfaceDirectory)
+                              const std::filesystem::path& surfaceDirectory,
+                              std::vector<ParticleRegion>* made)
 {
     // other top-level entries are free: they hold $macro values used in the regions
     const io::Dictionary& regions = dict.subDict("regions");
@@ -258,6 +262,8 @@ ParticleSet generateParticles(const io::Dictionary& dict, scalar L0, int dimensi
                     "a surfaceFluid with a fillLevel)",
                 d.entry("type").line);
     }
+    if (made)
+        for (const RegionCount& c : counts) made->push_back({c.name, c.type, c.kept});
     log << "Removed " << generator.removedFluid() << " fluid particle(s) overlapping walls and "
         << generator.removedBoundary() << " duplicate boundary particle(s)\n";
     if (particles.count(ParticleType::fluid) == 0)

@@ -3,6 +3,7 @@
 // candidate particles at lattice sites, and the generator resolves overlaps between them.
 
 #include "generation/Lattice.hpp"
+#include "generation/ParticleRegions.hpp"
 #include "io/Dictionary.hpp"
 #include "particles/ParticleSet.hpp"
 
@@ -23,6 +24,9 @@ struct RegionCount
     /// Its fluid fills what the solids leave free (fluidBox, surfaceFluid below a fillLevel);
     /// the fluid of any other region must not overlap a solid.
     bool fillsAroundSolids = false;
+    /// After build(): the ids of the particles kept, first .. first + count - 1 for each type
+    /// (build() numbers a region's wall, dummy and fluid particles consecutively).
+    ParticleIds kept{};
 };
 
 /// Fluid particles of a region that may not overlap solids, at sites of a solid region.
@@ -95,8 +99,10 @@ private:
 /// latticeOrigin); errors name the region and keyword. With a surfaceDirectory (createParticles:
 /// the case's VTK/surfaces), it is emptied and each surface region's surface written to it as
 /// drawn (<region>.vtp: moved by its transform, in 2-D the cut), once the particles are made.
+/// With made, the ids of each region's particles are appended to it.
 ParticleSet generateParticles(const io::Dictionary& dict, scalar L0, int dimension, scalar rho,
                               const Vector& g, std::ostream& log,
-                              const std::filesystem::path& surfaceDirectory = {});
+                              const std::filesystem::path& surfaceDirectory = {},
+                              std::vector<ParticleRegion>* made = nullptr);
 
 } // namespace mps::generation

@@ -37,9 +37,10 @@ int main(int argc, char* argv[])
 
         std::cout << "Creating particles with L0 = " << properties.L0 << " m in "
                   << properties.dimension << "-D\n";
+        std::vector<mps::generation::ParticleRegion> regions;
         const mps::ParticleSet particles = mps::generation::generateParticles(
             dict, properties.L0, properties.dimension, properties.rho, properties.g, std::cout,
-            caseDir.root() / "VTK" / "surfaces");
+            caseDir.root() / "VTK" / "surfaces", &regions);
 
         std::cout << "Particles: " << particles.count(mps::ParticleType::fluid) << " fluid, "
                   << particles.count(mps::ParticleType::wall) << " wall, "
@@ -53,7 +54,9 @@ int main(int argc, char* argv[])
             if (control.getWordOrDefault("writeFormat", {"ascii", "binary"}, "ascii") == "binary")
                 format = mps::io::WriteFormat::binary;
         }
-        std::cout << "Writing 0" << std::endl;
+        // which particles each region made, for what acts on a region by name (forces)
+        mps::generation::writeParticleRegions(caseDir, regions);
+        std::cout << "Writing 0 and constant/particleRegions" << std::endl;
         mps::io::writeTimeDirectory(caseDir.root(), "0", particles, {0, 0, 0}, format, 8);
         std::cout << "\nEnd\n" << std::endl;
         return 0;

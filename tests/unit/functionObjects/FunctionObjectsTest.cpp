@@ -150,6 +150,11 @@ struct FunctionObjectCase
         fs::remove_all(root);
         fs::create_directories(root / "system");
         fs::create_directories(root / "0");
+        // what forces reads: the regions' particles (the first 5 of a lattice as walls) and rho
+        fs::create_directories(root / "constant");
+        std::ofstream(root / "constant" / "particleRegions")
+            << "regions { tank { type tank; wall (0 5); dummy (5 0); fluid (5 20); } }\n";
+        std::ofstream(root / "constant" / "transportProperties") << "rho 1000;\nnu 1e-6;\n";
         std::ofstream(root / "system" / "controlDict")
             << "startFrom startTime;\nstartTime 0;\nendTime 1;\ndeltaT 0.1;\nwriteInterval 1;\n"
             << "functions\n{\n" << functions << "}\n";
@@ -159,6 +164,7 @@ struct FunctionObjectCase
 
 /// An entry for each registered type, with the entries it requires.
 const std::map<word, std::string> minimalEntries{
+    {"forces", "type forces; regions (tank);"},
     {"probes", "type probes; probeLocations ((0.02 0.02 0));"},
     {"pressureSensor", "type pressureSensor; sensors ((0.05 0.02 0)); normal (-1 0 0); size 0.02;"},
     {"surgeFront", "type surgeFront;"},
@@ -259,7 +265,7 @@ TEST(FunctionObjectSelection, unknownTypeIsAnErrorListingTheTypes)
     FunctionObjectCase c("unknownType", "    probes { type sensor; }\n");
     EXPECT_EQ(errorMessage([&] { functionObjects::FunctionObjectList(c.controlDict, c.run); }),
               "Unknown type 'sensor' in dictionary \"system/controlDict/functions/probes\"\n\n"
-              "Valid type words are :\n5\n(\n    freeSurfaceStatistics\n    pressureSensor\n"
+              "Valid type words are :\n6\n(\n    forces\n    freeSurfaceStatistics\n    pressureSensor\n"
               "    probes\n"
               "    surgeFront\n    waterHeight\n)\n");
 }

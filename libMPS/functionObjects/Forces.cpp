@@ -1,0 +1,148 @@
+#include "functionObjects/Forces.hpp"
+
+#include "core/Error.hpp"
+#include "functionObjects/Probes.hpp"
+#include "generation/ParticleRegions.hpp"
+#include "io/Case.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+
+namespace mps::functionObjects {
+
+namespace {
+
+const bool added = functionObjects().add<Forces>("forces");
+
+/// C: the normal component of sum_j w(r_j) e_j over the fluid sites of a full lattice beyond
+/// a flat wall, seen from a wall particle half a spacing behind the wall.
+scalar flatWallSum(const kernel::Kernel& kernel)
+{
+    const scalar L0 = kernel.L0(), re = kernel.reGradient();
+    const int reach = static_cast<int>(re / L0) + 1;
+    const int zReach = kernel.dimension() == 3 ? reach : 0;
+    scalar sum = 0;
+    for (int i = 1; i <= reach; ++i)
+        for (int j = -reach; j <= reach; ++j)
+            for (int k = -zReach; k <= zReach; ++k)
+            {
+                const Vector r(i * L0, j * L0, k * L0);
+                const scalar d = r.norm();
+                if (d < re) sum += kernel.weight()(d, re) * r.x() / d;
+            }
+    return sum;
+}
+
+void writeRow(std::ofstream& os, scalar time, const Vector& pressure, const Vector& viscous)
+{
+    const Vector total = pressure + viscous;
+    writeProbesTime(os, time);
+    for (const Vector* v : {&total, &pressure, &viscous})
+        for (int d = 0; d < 3; ++d) os << ' ' << std::setw(16) << (*v)[d];
+    os << '\n';
+    os.flush();
+}
+
+} // namespace
+
+Forces::Forces(const io::Dictionary& dict, const word& name, const RunInfo& run)
+    : FunctionObject(dict, name, run), cells_(run.kernel.dimension())
+{
+    dict.checkKeywords({"type", "writeControl", "writeInterval", "regions", "CofR"});
+    regionNames_ = dict.get<std::vector<word>>("regions");
+    CofR_ = dict.getOrDefault<Vector>("CofR", Vector::Zero());
+    const std::vector<generation::ParticleRegion> regions =
+        generation::readParticleRegions(run.caseDir);
+    for (const word& wanted : regionNames_)
+    {
+        const auto it = std::find_if(regions.begin(), regions.end(),
+                                     [&](const auto& r) { return r.name == wanted; });
+        if (it == regions.end())
+        {
+            std::vector<word> names;
+            for (const auto& r : regions) names.push_back(r.name);
+            dict.fatal(io::unknownWordMessage("region", wanted, dict.name(), names),
+                       dict.entry("regions").line);
+        }
+        if (it->ids.count[0] == 0)
+            dict.fatal("region " + wanted + " has no wall particle to take a force", dict.entry("regions").line);
+        wallIds_.push_back({it->ids.first[0], it->ids.count[0]});
+    }
+    const io::Dictionary transport = run.caseDir.readDict("constant/transportProperties");
+    rho_ = transport.get<scalar>("rho");
+    nu_ = transport.get<scalar>("nu");
+    flatWallSum_ = flatWallSum(run.kernel);
+    if (!writesOutput()) return;
+    const auto dir = outputDirectory();
+    force_.open(dir / "force.dat");
+    moment_.open(dir / "moment.dat");
+    std::string names;
+    for (const word& r : regionNames_) names += (names.empty() ? "" : " ") + r;
+    const char* unit = run.kernel.dimension() == 2 ? "N/m (per metre of depth)" : "N";
+    force_ << "# Force on (" << names << ") [" << unit << "]\n"
+           << "# Time total_x total_y total_z pressure_x pressure_y pressure_z viscous_x viscous_y viscous_z\n";
+    moment_ << "# Moment about CofR (" << CofR_.x() << ' ' << CofR_.y() << ' ' << CofR_.z() << ") on ("
+            << names << ") [" << (run.kernel.dimension() == 2 ? "N m/m" : "N m") << "]\n"
+            << "# Time total_x total_y total_z pressure_x pressure_y pressure_z viscous_x viscous_y viscous_z\n";
+}
+
+bool Forces::inRegions(const ParticleSet& particles, std::size_t i) const
+{
+    if (particles.type[i] != ParticleType::wall) return false;
+    const label id = particles.id[i];
+    for (const auto& [first, count] : wallIds_)
+        if (id >= first && id < first + count) return true;
+    return false;
+}
+
+Forces::Load Forces::load(const ParticleSet& particles)
+{
+    const kernel::Kernel& kernel = run_.kernel;
+    const scalar L0 = kernel.L0(), re = kernel.reGradient(), reLap = kernel.reLaplacian();
+    const int d = kernel.dimension();
+    cells_.build(particles, std::max(re, reLap), neighbours_);
+    const scalar area = std::pow(L0, d - 1) / flatWallSum_;
+    const scalar viscosity = rho_ * std::pow(L0, d) * nu_ * 2 * d / (kernel.lambda() * kernel.n0());
+    Load load;
+    for (std::size_t w = 0; w < particles.size(); ++w)
+    {
+        if (!inRegions(particles, w)) continue;
+        Vector share = Vector::Zero(), viscous = Vector::Zero();
+        for (std::size_t k = neighbours_.begin(w); k < neighbours_.end(w); ++k)
+        {
+            const auto j = static_cast<std::size_t>(neighbours_.index[k]);
+            if (!particles.isFluid(j)) continue;
+            const scalar r = neighbours_.distance[k];
+            const Vector e = (particles.position[j] - particles.position[w]) / r;
+            if (r < re) share += kernel.weight()(r, re) * e;
+            if (r < reLap)
+                viscous -= viscosity * (particles.velocity[w] - particles.velocity[j]) *
+                           kernel.weight()(r, reLap);
+        }
+        const Vector pressure = -particles.pressure[w] * area * share;
+        const Vector arm = particles.position[w] - CofR_;
+        load.pressure += pressure;
+        load.viscous += viscous;
+        load.pressureMoment += arm.cross(pressure);
+        load.viscousMoment += arm.cross(viscous);
+    }
+    return load;
+}
+
+void Forces::write(const ParticleSet& particles)
+{
+    const Load local = load(particles);
+    std::vector<scalar> values;
+    for (const Vector* v : {&local.pressure, &local.viscous, &local.pressureMoment, &local.viscousMoment})
+        values.insert(values.end(), {v->x(), v->y(), v->z()});
+    values = run_.comm.sum(std::move(values));
+    if (!writesOutput()) return;
+    auto vec = [&](int k) { return Vector(values[3 * k], values[3 * k + 1], values[3 * k + 2]); };
+    writeRow(force_, run_.time.value(), vec(0), vec(1));
+    writeRow(moment_, run_.time.value(), vec(2), vec(3));
+}
+
+} // namespace mps::functionObjects
