@@ -35,21 +35,43 @@ std::vector<scalar> lastRow(const fs::path& file)
     return row;
 }
 
-} // namespace
-
-TEST(Forces, aColumnAtRestWeighsOnTheFloorAndPushesTheSideWallsByRhoGHSquaredOverTwo)
+/// A case directory MPS_TEST_TMP/forces/name with its transportProperties and a controlDict
+/// holding functions { functions }.
+fs::path forcesCase(const std::string& name, const std::string& functions)
 {
-    const fs::path root = fs::path(MPS_TEST_TMP) / "forces" / "column";
+    const fs::path root = fs::path(MPS_TEST_TMP) / "forces" / name;
     fs::remove_all(root);
     fs::create_directories(root / "system");
     fs::create_directories(root / "constant");
     std::ofstream(root / "constant" / "transportProperties") << "rho 1000;\nnu 1e-6;\n";
     std::ofstream(root / "system" / "controlDict")
         << "startFrom startTime;\nstartTime 0;\nendTime 1;\ndeltaT 0.1;\nwriteInterval 1;\n"
-        << "functions\n{\n"
-        << "    floor { type forces; regions (floor); }\n"
-        << "    left { type forces; regions (left); CofR (0 0 0); }\n"
-        << "    tank { type forces; regions (floor left right); }\n}\n";
+        << "functions\n{\n" << functions << "}\n";
+    return root;
+}
+
+/// The run's time and kernel (L0, 2-D), for the function objects of caseDir.
+struct ForcesRun
+{
+    io::Time time;
+    kernel::Kernel kernel;
+    functionObjects::RunInfo info;
+    explicit ForcesRun(const io::Case& caseDir)
+        : time(caseDir, {0, "0"}),
+          kernel(kernel::readKernel(
+              io::Dictionary::parse("kernel koshizukaOka;", "mpsSchemes", "system/mpsSchemes"), L0, 2)),
+          info{caseDir, time, kernel}
+    {
+    }
+};
+
+} // namespace
+
+TEST(Forces, aColumnAtRestWeighsOnTheFloorAndPushesTheSideWallsByRhoGHSquaredOverTwo)
+{
+    const fs::path root = forcesCase("column", "    floor { type forces; regions (floor); }\n"
+                                               "    left { type forces; regions (left); CofR (0 0 0); }\n"
+                                               "    tank { type forces; regions (floor left right); }\n");
     // the tank as three solids: the walls the height of the tank, the floor between them
     const io::Dictionary dict = io::Dictionary::parse(
         "regions {\n"
@@ -67,12 +89,8 @@ TEST(Forces, aColumnAtRestWeighsOnTheFloorAndPushesTheSideWallsByRhoGHSquaredOve
     for (std::size_t i = 0; i < particles.size(); ++i)
         particles.pressure[i] = std::max(0.0, rho * g * (H - particles.position[i].y()));
 
-    const io::Dictionary controlDict = caseDir.readDict("system/controlDict");
-    const io::Time time(caseDir, {0, "0"});
-    const kernel::Kernel kernel = kernel::readKernel(
-        io::Dictionary::parse("kernel koshizukaOka;", "mpsSchemes", "system/mpsSchemes"), L0, 2);
-    const functionObjects::RunInfo run{caseDir, time, kernel};
-    functionObjects::FunctionObjectList(controlDict, run).write(particles);
+    const ForcesRun run(caseDir);
+    functionObjects::FunctionObjectList(caseDir.readDict("system/controlDict"), run.info).write(particles);
 
     const fs::path out = root / "postProcessing";
     const std::vector<scalar> floor = lastRow(out / "floor" / "0" / "force.dat");
@@ -94,25 +112,15 @@ TEST(Forces, aColumnAtRestWeighsOnTheFloorAndPushesTheSideWallsByRhoGHSquaredOve
 
 TEST(Forces, anUnknownRegionListsTheRegions)
 {
-    const fs::path root = fs::path(MPS_TEST_TMP) / "forces" / "unknown";
-    fs::remove_all(root);
-    fs::create_directories(root / "system");
-    fs::create_directories(root / "constant");
-    std::ofstream(root / "constant" / "transportProperties") << "rho 1000;\nnu 1e-6;\n";
+    const fs::path root = forcesCase("unknown", "    f\n    {\n        type forces;\n        regions (box);\n    }\n");
     std::ofstream(root / "constant" / "particleRegions")
         << "regions { tank { type tank; wall (0 10); dummy (10 20); fluid (0 0); } }\n";
-    std::ofstream(root / "system" / "controlDict")
-        << "startFrom startTime;\nstartTime 0;\nendTime 1;\ndeltaT 0.1;\nwriteInterval 1;\n"
-        << "functions\n{\n    f\n    {\n        type forces;\n        regions (box);\n    }\n}\n";
     const io::Case caseDir(root);
     const io::Dictionary controlDict = caseDir.readDict("system/controlDict");
-    const io::Time time(caseDir, {0, "0"});
-    const kernel::Kernel kernel = kernel::readKernel(
-        io::Dictionary::parse("kernel koshizukaOka;", "mpsSchemes", "system/mpsSchemes"), L0, 2);
-    const functionObjects::RunInfo run{caseDir, time, kernel};
+    const ForcesRun run(caseDir);
     try
     {
-        functionObjects::FunctionObjectList list(controlDict, run);
+        functionObjects::FunctionObjectList list(controlDict, run.info);
         FAIL() << "no error";
     }
     catch (const FatalIOError& e)
