@@ -24,10 +24,11 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 # IOParallelXML: the pieces and .pvtp summary of a decomposed run's output (io/VTKWriter)
-# IOGeometry, IOLegacy, FiltersCore: the surfaces of constant/triSurface (STL, OBJ, VTP, VTK
-# read; cleaned, checked for holes, cut by a 2-D case's plane)
+# IOGeometry, IOLegacy, FiltersCore, FiltersGeneral: the surfaces of constant/triSurface (STL,
+# OBJ, VTP, VTK read; cleaned, checked for holes, cut by a 2-D case's plane; written as drawn,
+# a 2-D section filled by the contour triangulator)
 find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOParallelXML
-                                       IOGeometry IOLegacy FiltersCore)
+                                       IOGeometry IOLegacy FiltersCore FiltersGeneral)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)

@@ -99,7 +99,8 @@ target_link_libraries(MPS
 target_sources(MPS PRIVATE generation/ParticleGenerator.cpp generation/Region.cpp
                            generation/Lattice.cpp generation/Transform.cpp generation/Geometry.cpp
                            generation/GeometryRegion.cpp generation/PolygonGeometry.cpp
-                           generation/SurfaceGeometry.cpp generation/ParticleRegions.cpp
+                           generation/SurfaceGeometry.cpp generation/SurfaceWriter.cpp
+                           generation/ParticleRegions.cpp
                            generation/FluidBox.cpp generation/Tank.cpp generation/SolidBox.cpp
                            generation/SurfaceRegion.cpp generation/Cylinder.cpp
                            generation/Sphere.cpp generation/Polygon.cpp)

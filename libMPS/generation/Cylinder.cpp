@@ -1,6 +1,7 @@
 #include "generation/Cylinder.hpp"
 
 #include "generation/Sphere.hpp"
+#include "generation/SurfaceWriter.hpp"
 #include "generation/Transform.hpp"
 
 #include <algorithm>
@@ -51,6 +52,34 @@ scalar CylinderGeometry::distanceWithin(const Vector& r, scalar radius) const
 scalar CylinderGeometry::volume() const
 {
     return std::numbers::pi * radius_ * radius_ * length_;
+}
+
+bool CylinderGeometry::writeVTK(const std::filesystem::path& file) const
+{
+    // two unit vectors across the axis
+    const Vector a = (std::abs(axis_.x()) < 0.9 ? Vector::UnitX() : Vector::UnitY()).cross(axis_).normalized();
+    const Vector b = axis_.cross(a);
+    const int n = 64;
+    const Vector point2 = point1_ + length_ * axis_;
+    std::vector<Vector> points{point1_, point2};
+    for (int k = 0; k < n; ++k)
+    {
+        const scalar phi = 2 * std::numbers::pi * k / n;
+        const Vector rim = radius_ * (std::cos(phi) * a + std::sin(phi) * b);
+        points.push_back(point1_ + rim);
+        points.push_back(point2 + rim);
+    }
+    std::vector<std::array<long, 3>> triangles;
+    for (long k = 0; k < n; ++k)
+    {
+        const long lo = 2 + 2 * k, hi = lo + 1, nextLo = 2 + 2 * ((k + 1) % n), nextHi = nextLo + 1;
+        triangles.push_back({lo, nextLo, nextHi});
+        triangles.push_back({lo, nextHi, hi});
+        triangles.push_back({0, nextLo, lo});
+        triangles.push_back({1, hi, nextHi});
+    }
+    writeTriangles(points, triangles, file);
+    return true;
 }
 
 Cylinder::Cylinder(const io::Dictionary& dict, const word& name, const RegionSetup& setup)

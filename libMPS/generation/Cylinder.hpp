@@ -16,6 +16,8 @@ public:
     bool inside(const Vector& r) const override;
     scalar distanceWithin(const Vector& r, scalar radius) const override;
     scalar volume() const override;
+    /// 64 sides and the two end discs, as drawn.
+    bool writeVTK(const std::filesystem::path& file) const override;
 
 private:
     Vector point1_, axis_;  ///< axis_: unit, from point1 to point2

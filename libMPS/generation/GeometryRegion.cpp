@@ -1,5 +1,6 @@
 #include "generation/GeometryRegion.hpp"
 
+#include "core/Error.hpp"
 #include "core/Vertical.hpp"
 
 #include <algorithm>
@@ -151,6 +152,19 @@ Role readRole(const io::Dictionary& dict)
 {
     const word role = dict.getWord("role", {"solid", "wall", "fluid"});
     return role == "solid" ? Role::solid : role == "wall" ? Role::wall : Role::fluid;
+}
+
+std::optional<std::filesystem::path> GeometryRegion::writeSurface(
+    const std::filesystem::path& directory) const
+{
+    std::error_code failed;
+    std::filesystem::create_directories(directory, failed);
+    if (failed)
+        throw FatalError("cannot make the directory \"" + directory.string() +
+                         "\" for the surface of region " + name() + ": " + failed.message());
+    const std::filesystem::path file = directory / (name() + ".vtp");
+    if (!geometry().writeVTK(file)) return std::nullopt;
+    return file;
 }
 
 } // namespace mps::generation

@@ -34,6 +34,9 @@ public:
     void addTo(ParticleGenerator& generator) const override;
     std::optional<RegionBox> container() const override;
     std::optional<RegionBox> fluid() const override;
+    /// <directory>/<name>.vtp: the surface or shape as drawn (for paraMPS).
+    std::optional<std::filesystem::path> writeSurface(
+        const std::filesystem::path& directory) const override;
 
     /// The keywords every region of this role takes, beside its geometry's.
     static std::vector<word> keywords(Role role);

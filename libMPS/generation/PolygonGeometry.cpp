@@ -1,5 +1,7 @@
 #include "generation/PolygonGeometry.hpp"
 
+#include "generation/SurfaceWriter.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -137,6 +139,12 @@ scalar PolygonGeometry::volume() const
         area += (containing % 2 == 0 ? 1 : -1) * std::abs(signedArea);
     }
     return area;
+}
+
+bool PolygonGeometry::writeVTK(const std::filesystem::path& file) const
+{
+    writeLoops(lines_, file);
+    return true;
 }
 
 } // namespace mps::generation

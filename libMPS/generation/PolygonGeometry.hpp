@@ -26,6 +26,8 @@ public:
     scalar distanceWithin(const Vector& r, scalar radius) const override;
     scalar volume() const override;
     bool closed() const override { return closed_; }
+    /// The lines, the closed loops filled (generation/SurfaceWriter.hpp).
+    bool writeVTK(const std::filesystem::path& file) const override;
 
     const std::vector<Polyline>& lines() const { return lines_; }
 

@@ -1,5 +1,7 @@
 #include "generation/Sphere.hpp"
 
+#include "generation/PolygonGeometry.hpp"
+#include "generation/SurfaceWriter.hpp"
 #include "generation/Transform.hpp"
 
 #include <cmath>
@@ -39,6 +41,44 @@ scalar SphereGeometry::volume() const
 {
     return dimension_ == 2 ? std::numbers::pi * radius_ * radius_
                            : 4.0 / 3.0 * std::numbers::pi * std::pow(radius_, 3);
+}
+
+bool SphereGeometry::writeVTK(const std::filesystem::path& file) const
+{
+    const scalar pi = std::numbers::pi;
+    if (dimension_ == 2)
+    {
+        PolygonGeometry::Polyline circle;
+        for (int k = 0; k < 256; ++k)
+            circle.points.push_back(centre_ + radius_ * Vector(std::cos(2 * pi * k / 256),
+                                                               std::sin(2 * pi * k / 256), 0));
+        writeLoops({circle}, file);
+        return true;
+    }
+    // latitude rings 1 .. n-1 of 2n points, and the two poles
+    const int n = 32;
+    std::vector<Vector> points{centre_ + radius_ * Vector::UnitZ(), centre_ - radius_ * Vector::UnitZ()};
+    for (int i = 1; i < n; ++i)
+        for (int j = 0; j < 2 * n; ++j)
+        {
+            const scalar theta = pi * i / n, phi = pi * j / n;
+            points.push_back(centre_ + radius_ * Vector(std::sin(theta) * std::cos(phi),
+                                                        std::sin(theta) * std::sin(phi), std::cos(theta)));
+        }
+    auto at = [&](int i, int j) { return 2L + (i - 1) * 2L * n + (j % (2 * n)); };
+    std::vector<std::array<long, 3>> triangles;
+    for (int j = 0; j < 2 * n; ++j)
+    {
+        triangles.push_back({0, at(1, j), at(1, j + 1)});
+        triangles.push_back({1, at(n - 1, j + 1), at(n - 1, j)});
+        for (int i = 1; i + 1 < n; ++i)
+        {
+            triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+            triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+        }
+    }
+    writeTriangles(points, triangles, file);
+    return true;
 }
 
 Sphere::Sphere(const io::Dictionary& dict, const word& name, const RegionSetup& setup)

@@ -14,6 +14,8 @@ public:
     bool inside(const Vector& r) const override;
     scalar distanceWithin(const Vector& r, scalar radius) const override;
     scalar volume() const override;
+    /// A circle of 256 sides in 2-D, a ball of 32 x 64 facets in 3-D, as drawn.
+    bool writeVTK(const std::filesystem::path& file) const override;
 
 private:
     Vector centre_;

@@ -1,16 +1,14 @@
 #include "generation/SurfaceGeometry.hpp"
 
 #include "generation/PolygonGeometry.hpp"
+#include "generation/SurfaceWriter.hpp"
 
 #include "core/Error.hpp"
 
-#include <vtkAppendPolyData.h>
 #include <vtkCellArray.h>
 #include <vtkCleanPolyData.h>
-#include <vtkContourTriangulator.h>
 #include <vtkCutter.h>
 #include <vtkDataArray.h>
-#include <vtkErrorCode.h>
 #include <vtkFeatureEdges.h>
 #include <vtkIdList.h>
 #include <vtkMassProperties.h>
@@ -28,7 +26,6 @@
 #include <vtkStripper.h>
 #include <vtkTriangleFilter.h>
 #include <vtkXMLPolyDataReader.h>
-#include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
 #include <cctype>
@@ -101,18 +98,6 @@ Ptr<vtkPolyData> readTriangles(const std::filesystem::path& file, std::string& w
         return nullptr;
     }
     return surface;
-}
-
-/// The surface to file as VTK XML PolyData (binary, appended raw, as the particles' series).
-void writePolyData(vtkPolyData& surface, const std::filesystem::path& file)
-{
-    auto writer = Ptr<vtkXMLPolyDataWriter>::New();
-    writer->SetFileName(file.c_str());
-    writer->SetInputData(&surface);
-    writer->SetDataModeToAppended();
-    writer->EncodeAppendedDataOff();
-    if (writer->Write() != 1 || writer->GetErrorCode() != vtkErrorCode::NoError)
-        throw FatalError("VTK could not write \"" + file.string() + "\"");
 }
 
 void applyTransform(vtkPolyData& surface, const Transform& transform)
@@ -292,53 +277,6 @@ private:
     Ptr<vtkIdList> candidates_ = Ptr<vtkIdList>::New();
 };
 
-/// The cut of a surface by the plane of a 2-D case: a polygon that writes itself as drawn.
-class CutSurface : public PolygonGeometry
-{
-public:
-    using PolygonGeometry::PolygonGeometry;
-
-    /// The loops and open polylines of the cut as lines, and the inside of the closed loops
-    /// as triangles (VTK's contour triangulator: concave loops and holes are filled right),
-    /// which ParaView shows as the solid's section.
-    bool writeVTK(const std::filesystem::path& file) const override
-    {
-        auto points = Ptr<vtkPoints>::New();
-        auto all = Ptr<vtkCellArray>::New();
-        auto loops = Ptr<vtkCellArray>::New();
-        for (const Polyline& line : lines())
-        {
-            std::vector<vtkIdType> ids;
-            for (const Vector& p : line.points) ids.push_back(points->InsertNextPoint(p.x(), p.y(), 0));
-            if (line.closed && !ids.empty()) ids.push_back(ids.front());
-            const auto n = static_cast<vtkIdType>(ids.size());
-            all->InsertNextCell(n, ids.data());
-            if (line.closed) loops->InsertNextCell(n, ids.data());
-        }
-        auto outline = Ptr<vtkPolyData>::New();
-        outline->SetPoints(points);
-        outline->SetLines(all);
-        auto append = Ptr<vtkAppendPolyData>::New();
-        append->AddInputData(outline);
-        if (loops->GetNumberOfCells() > 0)
-        {
-            auto closedLoops = Ptr<vtkPolyData>::New();
-            closedLoops->SetPoints(points);
-            closedLoops->SetLines(loops);
-            auto fill = Ptr<vtkContourTriangulator>::New();
-            fill->SetInputData(closedLoops);
-            fill->Update();
-            auto triangles = Ptr<vtkPolyData>::New();
-            triangles->SetPoints(fill->GetOutput()->GetPoints());
-            triangles->SetPolys(fill->GetOutput()->GetPolys());
-            append->AddInputData(triangles);
-        }
-        append->Update();
-        writePolyData(*append->GetOutput(), file);
-        return true;
-    }
-};
-
 /// The loops (or open polylines) where the plane z = 0 cuts the surface.
 std::unique_ptr<Geometry> cutByCasePlane(Ptr<vtkPolyData> surface, bool closed, std::string& what)
 {
@@ -394,7 +332,7 @@ std::unique_ptr<Geometry> cutByCasePlane(Ptr<vtkPolyData> surface, bool closed, 
             }
         lines.push_back(std::move(line));
     }
-    return std::make_unique<CutSurface>(std::move(lines));
+    return std::make_unique<PolygonGeometry>(std::move(lines));
 }
 
 } // namespace

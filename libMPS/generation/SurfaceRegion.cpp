@@ -90,17 +90,4 @@ void SurfaceRegion::checkScale(const RegionBox& container) const
     dict().fatal(message.str(), dict().entry("file").line);
 }
 
-std::optional<std::filesystem::path> SurfaceRegion::writeSurface(
-    const std::filesystem::path& directory) const
-{
-    std::error_code failed;
-    std::filesystem::create_directories(directory, failed);
-    if (failed)
-        throw FatalError("cannot make the directory \"" + directory.string() +
-                         "\" for the surface of region " + name() + ": " + failed.message());
-    const std::filesystem::path file = directory / (name() + ".vtp");
-    if (!geometry().writeVTK(file)) return std::nullopt;
-    return file;
-}
-
 } // namespace mps::generation

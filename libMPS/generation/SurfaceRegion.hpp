@@ -20,8 +20,6 @@ class SurfaceRegion : public GeometryRegion
 public:
     SurfaceRegion(const io::Dictionary& dict, const word& name, const RegionSetup& setup);
     void checkScale(const RegionBox& container) const override;
-    std::optional<std::filesystem::path> writeSurface(
-        const std::filesystem::path& directory) const override;
 
 private:
     std::string file_;  ///< as the log and errors name it: constant/triSurface/<file>

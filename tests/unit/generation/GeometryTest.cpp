@@ -334,6 +334,43 @@ TEST(SurfaceRegion, eachSurfaceIsWrittenAsDrawnTransformedAndIn2DCut)
     EXPECT_FALSE(fs::exists(surfaces / "l.vtp"));
 }
 
+TEST(ShapeRegion, shapesAreWrittenAsDrawnToo)
+{
+    // a circle, a polygon (2-D), a sphere and a cylinder (3-D): their outline's or facets'
+    // bounds those of the shape (to VTK's single-precision points), a filled circle's area
+    // within 0.1 % of pi r^2
+    const fs::path dir = caseDir("shapesWritten");
+    const fs::path surfaces = dir / "VTK" / "surfaces";
+    generate(dir, "regions { " + water2D +
+                      "pier { type cylinder; role solid; centre (0.5 0.2 0); radius 0.1; }"
+                      " wedge { type polygon; role solid; points ((0.7 0 0) (0.9 0 0) (0.9 0.1 0)); } }",
+             0.02, 2, surfaces);
+    const WrittenSurface circle = readVtp(surfaces / "pier.vtp");
+    double b[6];
+    circle.data->GetBounds(b);
+    EXPECT_NEAR(b[0], 0.4, 1e-6);
+    EXPECT_NEAR(b[1], 0.6, 1e-6);
+    EXPECT_NEAR(b[3], 0.3, 1e-4);
+    EXPECT_NEAR(circle.triangleArea / (std::numbers::pi * 0.01), 1, 1e-3);
+    const WrittenSurface wedge = readVtp(surfaces / "wedge.vtp");
+    EXPECT_NEAR(wedge.triangleArea, 0.01, 1e-8);
+    generate(dir, "regions { " + water3D +
+                      "ball { type sphere; role solid; centre (0.5 0.5 0.5); radius 0.2; }"
+                      " post { type cylinder; role solid; point1 (0.2 0.2 0); point2 (0.2 0.2 0.4); radius 0.05; } }",
+             0.05, 3, surfaces);
+    const WrittenSurface ball = readVtp(surfaces / "ball.vtp");
+    ball.data->GetBounds(b);
+    EXPECT_NEAR(b[4], 0.3, 1e-6);
+    EXPECT_NEAR(b[5], 0.7, 1e-6);
+    EXPECT_NEAR(ball.triangleArea / (4 * std::numbers::pi * 0.04), 1, 0.01);
+    const WrittenSurface post = readVtp(surfaces / "post.vtp");
+    post.data->GetBounds(b);
+    EXPECT_NEAR(b[4], 0, 1e-6);
+    EXPECT_NEAR(b[5], 0.4, 1e-6);
+    const scalar postArea = 2 * std::numbers::pi * 0.05 * 0.4 + 2 * std::numbers::pi * 0.0025;
+    EXPECT_NEAR(post.triangleArea / postArea, 1, 0.01);
+}
+
 TEST(ShapeRegion, aSphereAndACylinderHoldTheirVolumeWithinOnePercentAtDOverForty)
 {
     const fs::path dir = caseDir("shapes");
