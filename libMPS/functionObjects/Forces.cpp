@@ -69,7 +69,7 @@ Forces::Forces(const io::Dictionary& dict, const word& name, const RunInfo& run)
         }
         if (it->ids.count[0] == 0)
             dict.fatal("region " + wanted + " has no wall particle to take a force", dict.entry("regions").line);
-        wallIds_.push_back({it->ids.first[0], it->ids.count[0]});
+        ids_.push_back(it->ids);
     }
     const io::Dictionary transport = run.caseDir.readDict("constant/transportProperties");
     rho_ = transport.get<scalar>("rho");
@@ -92,10 +92,9 @@ Forces::Forces(const io::Dictionary& dict, const word& name, const RunInfo& run)
 bool Forces::inRegions(const ParticleSet& particles, std::size_t i) const
 {
     if (particles.type[i] != ParticleType::wall) return false;
-    const label id = particles.id[i];
-    for (const auto& [first, count] : wallIds_)
-        if (id >= first && id < first + count) return true;
-    return false;
+    return std::any_of(ids_.begin(), ids_.end(), [&](const generation::ParticleIds& ids) {
+        return ids.contains(ParticleType::wall, particles.id[i]);
+    });
 }
 
 Forces::Load Forces::load(const ParticleSet& particles)

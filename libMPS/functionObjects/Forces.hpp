@@ -17,6 +17,7 @@
 // neighbours on the same rank (the pairs across a subdomain boundary are not counted).
 
 #include "functionObjects/FunctionObject.hpp"
+#include "generation/ParticleRegions.hpp"
 #include "neighbours/CellList.hpp"
 
 #include <fstream>
@@ -41,7 +42,7 @@ private:
     bool inRegions(const ParticleSet& particles, std::size_t i) const;
 
     std::vector<word> regionNames_;
-    std::vector<std::pair<label, label>> wallIds_;  ///< first, count of each region's walls
+    std::vector<generation::ParticleIds> ids_;  ///< each region's particles (its walls count)
     Vector CofR_;
     scalar rho_, nu_;
     scalar flatWallSum_;  ///< C above

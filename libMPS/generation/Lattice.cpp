@@ -12,14 +12,6 @@ bool SiteRange::empty(int dimension) const
     return false;
 }
 
-long SiteRange::size(int dimension) const
-{
-    if (empty(dimension)) return 0;
-    long n = 1;
-    for (int d = 0; d < dimension; ++d) n *= last[d] - first[d] + 1;
-    return n;
-}
-
 Vector Lattice::site(const SiteIndex& m) const
 {
     return Vector(origin.x() + (m[0] + 0.5) * L0, origin.y() + (m[1] + 0.5) * L0,

@@ -19,8 +19,6 @@ struct SiteRange
 {
     SiteIndex first{0, 0, 0}, last{-1, -1, -1};
     bool empty(int dimension) const;
-    /// How many sites.
-    long size(int dimension) const;
 };
 
 struct Lattice

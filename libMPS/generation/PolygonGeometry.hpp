@@ -29,8 +29,6 @@ public:
     /// The lines, the closed loops filled (generation/SurfaceWriter.hpp).
     bool writeVTK(const std::filesystem::path& file) const override;
 
-    const std::vector<Polyline>& lines() const { return lines_; }
-
 private:
     struct Segment
     {

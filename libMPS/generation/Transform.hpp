@@ -21,8 +21,6 @@ public:
     /// A length, scaled.
     scalar length(scalar l) const { return scale_ * l; }
     bool rotates() const { return rotates_; }
-    scalar scale() const { return scale_; }
-    const Vector& translation() const { return translation_; }
 
 private:
     scalar scale_ = 1;
