@@ -111,5 +111,18 @@ target_sources(MPS PRIVATE motion/RigidMotion.cpp motion/MotionFunction.cpp
                            motion/MultiMotion.cpp motion/Tabulated6DoFMotion.cpp
                            motion/MovingWalls.cpp)
 # floating bodies: rigid bodies that the water moves
-target_sources(MPS PRIVATE bodies/RigidBody.cpp bodies/FloatingBody.cpp boundaries/WallLoad.cpp)
+target_sources(MPS PRIVATE bodies/RigidBody.cpp bodies/FloatingBody.cpp boundaries/WallLoad.cpp
+                           bodies/Contact.cpp bodies/Bodies.cpp)
+# what holds a body (sixDoFRigidBodyMotionConstraint words), one file each
+target_sources(MPS PRIVATE bodies/constraints/Constraint.cpp
+                           bodies/constraints/LineConstraint.cpp
+                           bodies/constraints/PlaneConstraint.cpp
+                           bodies/constraints/PointConstraint.cpp
+                           bodies/constraints/AxisConstraint.cpp
+                           bodies/constraints/OrientationConstraint.cpp)
+# springs and dampers on a body (sixDoFRigidBodyMotionRestraint words), one file each
+target_sources(MPS PRIVATE bodies/restraints/Restraint.cpp bodies/restraints/LinearSpring.cpp
+                           bodies/restraints/LinearDamper.cpp
+                           bodies/restraints/SphericalAngularSpring.cpp
+                           bodies/restraints/AngularDamper.cpp)
 vtk_module_autoinit(TARGETS MPS MODULES ${VTK_LIBRARIES})

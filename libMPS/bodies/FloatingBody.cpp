@@ -1,9 +1,11 @@
 #include "bodies/FloatingBody.hpp"
 
+#include "bodies/constraints/Constraint.hpp"
 #include "core/Error.hpp"
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -18,7 +20,7 @@ MassProperties readMassProperties(const io::Dictionary& coeffs, const vectorFiel
                                   const kernel::Kernel& kernel)
 {
     coeffs.checkKeywords({"rho", "mass", "centreOfMass", "momentOfInertia", "report",
-                          "accelerationRelaxation"});
+                          "accelerationRelaxation", "constraints", "restraints", "contact"});
     const int d = kernel.dimension();
     const scalar cell = std::pow(kernel.L0(), d);
     if (x0.empty())
@@ -49,13 +51,21 @@ MassProperties readMassProperties(const io::Dictionary& coeffs, const vectorFiel
     return p;
 }
 
+RigidBody makeBody(const io::Dictionary& coeffs, const vectorField& x0,
+                   const kernel::Kernel& kernel)
+{
+    const MassProperties p = readMassProperties(coeffs, x0, kernel);
+    return RigidBody(p, readFreedom(coeffs, p.centreOfMass, kernel.dimension()));
+}
+
 } // namespace
 
 FloatingBody::FloatingBody(const io::Dictionary& coeffs, const word& name, const vectorField& x0,
                            const kernel::Kernel& kernel, scalar rhoFluid, scalar nu,
                            const Vector& g)
-    : name_(name), body_(readMassProperties(coeffs, x0, kernel), kernel.dimension()),
-      load_(std::make_unique<boundaries::WallLoadIntegrator>(kernel, rhoFluid, nu, g)), g_(g),
+    : name_(name), body_(makeBody(coeffs, x0, kernel)), restraints_(readRestraints(coeffs)),
+      contact_(ContactLaw::read(coeffs, body_.mass(), g.norm(), kernel.L0())),
+      surface_(x0, kernel.L0(), kernel.dimension()), load_(std::make_unique<boundaries::WallLoadIntegrator>(kernel, rhoFluid, nu, g)), g_(g),
       relaxation_(coeffs.getOrDefault<scalar>("accelerationRelaxation", 1.0)),
       report_(coeffs.getOrDefault<bool>("report", false))
 {
@@ -83,6 +93,11 @@ void FloatingBody::push(const ParticleSet& particles, const NeighbourList& list,
         for (std::size_t k = 0; k < parts.size(); ++k)
             *parts[k] = Vector(values[3 * k], values[3 * k + 1], values[3 * k + 2]);
     }
+    push(now, dt);
+}
+
+void FloatingBody::push(const boundaries::WallLoad& now, scalar dt)
+{
     // the first step's wall pressure is createParticles' zero, not a solution: the body waits
     // for the first solve rather than fall through it
     if (lastDeltaT_ == 0)
@@ -93,14 +108,33 @@ void FloatingBody::push(const ParticleSet& particles, const NeighbourList& list,
     // OpenFOAM's accelerationRelaxation r: the load taken is r of this step's and 1 - r of the
     // one taken before (the first solve's is taken whole)
     const scalar r = started_ ? relaxation_ : 1.0;
+    // the first kick opens this step only: the step before took none to close
+    const scalar h = started_ ? lastDeltaT_ + dt : dt;
     started_ = true;
     lastLoad_.pressure = r * now.pressure + (1 - r) * lastLoad_.pressure;
     lastLoad_.viscous = r * now.viscous + (1 - r) * lastLoad_.viscous;
     lastLoad_.pressureMoment = r * now.pressureMoment + (1 - r) * lastLoad_.pressureMoment;
     lastLoad_.viscousMoment = r * now.viscousMoment + (1 - r) * lastLoad_.viscousMoment;
     // kick(F, tau, h) gives h/2 of the load: with h = dt_{n-1} + dt_n, the two half kicks at once
-    body_.kick(lastLoad_.force() + body_.mass() * g_, lastLoad_.moment(), lastDeltaT_ + dt);
+    body_.kick(lastLoad_.force() + body_.mass() * g_, lastLoad_.moment(), h);
     lastDeltaT_ = dt;
+}
+
+Vector FloatingBody::slowForce() const
+{
+    return started_ ? Vector(lastLoad_.force() + body_.mass() * g_) : Vector::Zero();
+}
+
+void FloatingBody::restrain(Vector& force, Vector& moment) const
+{
+    for (const auto& r : restraints_) r->restrain(body_, force, moment);
+}
+
+scalar FloatingBody::restraintRate() const
+{
+    scalar rate = 0;
+    for (const auto& r : restraints_) rate = std::max(rate, r->rate(body_));
+    return rate;
 }
 
 namespace {

@@ -12,6 +12,9 @@
 //             centreOfMass    (..);       // optional: from the particles
 //             momentOfInertia (Ixx Iyy Izz Ixy Ixz Iyz);  // optional: from the particles
 //             accelerationRelaxation 0.1;  // the load taken: r of each step's (default 1)
+//             constraints { ... }          // bodies/constraints/Constraint.hpp
+//             restraints  { ... }          // bodies/restraints/Restraint.hpp
+//             contact     { stiffness ..; restitution 0.5; friction 0.3; }  // Contact.hpp
 //             report          on;
 //         }
 //     }
@@ -20,10 +23,13 @@
 // Coupling with the semi-implicit step (Solver.hpp): at the first neighbour search of a step,
 // the load of the particles at t^n (r^n, p^n) closes the last step's kick and opens this one's,
 //     v += (dt_{n-1} + dt_n)/2 (F^n/m + g),   pi += (dt_{n-1} + dt_n)/2 Q^T tau^n,
-// then the drift by dt_n places the body at t^{n+1} where the walls move (moveWalls). The first
-// step has no kick: its wall pressure is createParticles' zero, not a solution.
+// then the substeps of dt_n under restraints and contacts (bodies/Bodies.hpp) place the body at
+// t^{n+1} where the walls move (moveWalls). The first step has no kick: its wall pressure is
+// createParticles' zero, not a solution.
 
+#include "bodies/Contact.hpp"
 #include "bodies/RigidBody.hpp"
+#include "bodies/restraints/Restraint.hpp"
 #include "boundaries/WallLoad.hpp"
 #include "io/Dictionary.hpp"
 #include "neighbours/NeighbourList.hpp"
@@ -49,10 +55,21 @@ public:
     void push(const ParticleSet& particles, const NeighbourList& list,
               const std::function<bool(std::size_t)>& part, scalar dt,
               const std::function<void(std::vector<scalar>&)>& sum = {});
-    /// To the end of the step.
-    void drift(scalar dt) { body_.drift(dt); }
+    /// The same with the fluid's load given (zero: gravity alone).
+    void push(const boundaries::WallLoad& fluid, scalar dt);
+    /// The force and moment of the fluid and gravity the last push took (zero before).
+    Vector slowForce() const;
+    Vector slowMoment() const { return started_ ? lastLoad_.moment() : Vector::Zero(); }
+    /// The restraints' force and moment on the body now, added to force and moment.
+    void restrain(Vector& force, Vector& moment) const;
+    /// The fastest rate of its restraints [1/s] (0 without).
+    scalar restraintRate() const;
     motion::RigidMotion motion() const { return body_.motion(); }
     const RigidBody& body() const { return body_; }
+    RigidBody& body() { return body_; }
+    const ContactLaw& contactLaw() const { return contact_; }
+    /// Its outer particles at t = 0, where others touch it.
+    const ContactSurface& surface() const { return surface_; }
     const word& name() const { return name_; }
     /// Its state, as the entry <name> { ... } of a time's uniform/bodies (full precision).
     void write(std::ostream& os) const;
@@ -65,6 +82,9 @@ public:
 private:
     word name_;
     RigidBody body_;
+    std::vector<std::unique_ptr<Restraint>> restraints_;
+    ContactLaw contact_;
+    ContactSurface surface_;
     std::unique_ptr<boundaries::WallLoadIntegrator> load_;
     Vector g_;
     scalar lastDeltaT_ = 0;

@@ -2,6 +2,7 @@
 
 #include "core/Error.hpp"
 
+#include <limits>
 #include <sstream>
 
 namespace mps::bodies {
@@ -27,8 +28,17 @@ MassProperties massProperties(const vectorField& points, scalar particleMass, sc
     return p;
 }
 
-RigidBody::RigidBody(const MassProperties& properties, int dimension)
-    : dimension_(dimension), mass_(properties.mass), centre0_(properties.centreOfMass),
+Freedom Freedom::planar()
+{
+    Freedom f;
+    f.translation = Eigen::Vector3d(1, 1, 0).asDiagonal();
+    f.rotation = Rotation::axis;
+    f.axis = Vector::UnitZ();
+    return f;
+}
+
+RigidBody::RigidBody(const MassProperties& properties, const Freedom& freedom)
+    : freedom_(freedom), mass_(properties.mass), centre0_(properties.centreOfMass),
       centre_(properties.centreOfMass)
 {
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> principal(properties.inertia);
@@ -43,20 +53,43 @@ RigidBody::RigidBody(const MassProperties& properties, int dimension)
     Q0_ = principal.eigenvectors();
     if (Q0_.determinant() < 0) Q0_.col(2) = -Q0_.col(2); // a rotation, not a reflection
     Q_ = Q0_;
+    freedom_.axis.normalize();
+    axialMoment_ = freedom_.axis.dot(properties.inertia * freedom_.axis);
 }
 
-Vector RigidBody::planar(const Vector& v, bool rotation) const
+Vector RigidBody::allowedMoment(const Vector& moment) const
 {
-    if (dimension_ == 3) return v;
-    return rotation ? Vector(0, 0, v.z()) : Vector(v.x(), v.y(), 0);
+    switch (freedom_.rotation)
+    {
+    case Freedom::Rotation::none: return Vector::Zero();
+    case Freedom::Rotation::axis: return freedom_.axis.dot(moment) * freedom_.axis;
+    case Freedom::Rotation::free: break;
+    }
+    return moment;
+}
+
+scalar RigidBody::turningInertia() const
+{
+    switch (freedom_.rotation)
+    {
+    case Freedom::Rotation::none: return std::numeric_limits<scalar>::infinity();
+    case Freedom::Rotation::axis: return axialMoment_;
+    case Freedom::Rotation::free: break;
+    }
+    return moments_.minCoeff();
 }
 
 void RigidBody::kick(const Vector& force, const Vector& moment, scalar dt)
 {
-    force_ = planar(force, false);
-    moment_ = planar(moment, true);
+    setLoad(force, moment);
     velocity_ += 0.5 * dt * force_ / mass_;
     pi_ += 0.5 * dt * (Q_.transpose() * moment_);
+}
+
+void RigidBody::setLoad(const Vector& force, const Vector& moment)
+{
+    force_ = freedom_.translation * force;
+    moment_ = allowedMoment(moment);
 }
 
 // the free rotor's flow about body axis k for dt: a turn by dt pi_k / I_k about it
@@ -71,11 +104,26 @@ void RigidBody::rotateAbout(int axis, scalar dt)
 void RigidBody::drift(scalar dt)
 {
     centre_ += dt * velocity_;
-    rotateAbout(0, dt / 2);
-    rotateAbout(1, dt / 2);
-    rotateAbout(2, dt);
-    rotateAbout(1, dt / 2);
-    rotateAbout(0, dt / 2);
+    switch (freedom_.rotation)
+    {
+    case Freedom::Rotation::none: return;
+    case Freedom::Rotation::axis:
+    {
+        // a wheel on its axle: L = a L_a is kept, the body turns by dt L_a / I_a about a
+        const Vector L = Q_ * pi_;
+        const scalar angle = dt * freedom_.axis.dot(L) / axialMoment_;
+        Q_ = Eigen::AngleAxisd(angle, freedom_.axis).toRotationMatrix() * Q_;
+        pi_ = Q_.transpose() * L;
+        return;
+    }
+    case Freedom::Rotation::free:
+        rotateAbout(0, dt / 2);
+        rotateAbout(1, dt / 2);
+        rotateAbout(2, dt);
+        rotateAbout(1, dt / 2);
+        rotateAbout(0, dt / 2);
+        return;
+    }
 }
 
 void RigidBody::restore(const State& s)
@@ -88,7 +136,17 @@ void RigidBody::restore(const State& s)
     Q_ = s.orientation;
 }
 
-Vector RigidBody::angularVelocity() const { return Q_ * pi_.cwiseQuotient(moments_); }
+Vector RigidBody::angularVelocity() const
+{
+    switch (freedom_.rotation)
+    {
+    case Freedom::Rotation::none: return Vector::Zero();
+    case Freedom::Rotation::axis:
+        return freedom_.axis.dot(Q_ * pi_) / axialMoment_ * freedom_.axis;
+    case Freedom::Rotation::free: break;
+    }
+    return Q_ * pi_.cwiseQuotient(moments_);
+}
 
 motion::RigidMotion RigidBody::motion() const
 {
@@ -96,10 +154,16 @@ motion::RigidMotion RigidBody::motion() const
     m.rotation = rotation();
     m.translation = centre_ - m.rotation * centre0_;
     const Vector omega = angularVelocity();
-    // Euler's equations in body axes, I w' = tau - w x I w
-    const Vector wBody = pi_.cwiseQuotient(moments_);
-    const Vector tauBody = Q_.transpose() * moment_;
-    const Vector alpha = Q_ * (tauBody - wBody.cross(pi_)).cwiseQuotient(moments_);
+    // Euler's equations in body axes, I w' = tau - w x I w; about a fixed axis I_a w' = a.tau
+    Vector alpha = Vector::Zero();
+    if (freedom_.rotation == Freedom::Rotation::free)
+    {
+        const Vector wBody = pi_.cwiseQuotient(moments_);
+        const Vector tauBody = Q_.transpose() * moment_;
+        alpha = Q_ * (tauBody - wBody.cross(pi_)).cwiseQuotient(moments_);
+    }
+    else if (freedom_.rotation == Freedom::Rotation::axis)
+        alpha = freedom_.axis.dot(moment_) / axialMoment_ * freedom_.axis;
     const Vector toOrigin = m.translation - centre_; // t - c
     m.angularVelocity = omega;
     m.angularAcceleration = alpha;

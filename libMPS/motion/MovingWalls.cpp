@@ -182,6 +182,25 @@ MovingWalls::MovingWalls(const io::Case& caseDir, const ParticleSet& particles,
             part.subDict("sixDoFRigidBodyMotionCoeffs"), parts_[p].name, x0, bodies->kernel,
             bodies->rho, bodies->nu, bodies->g);
     }
+    if (!hasBodies()) return;
+    // what the bodies touch: each other, the parts of a prescribed motion and the fixed walls
+    const scalar L0 = bodies->kernel.L0();
+    const int dimension = bodies->kernel.dimension();
+    bodies_ = bodies::Bodies(L0);
+    for (Part& part : parts_)
+        if (part.body) bodies_.add(*part.body);
+    std::vector<vectorField> x0(parts_.size());
+    vectorField fixed;
+    for (std::size_t i = 0; i < initial.size(); ++i)
+    {
+        if (initial.isFluid(i)) continue;
+        const int p = partOf(initial.id[i]);
+        (p < 0 ? fixed : x0[p]).push_back(initial.position[i]);
+    }
+    bodies_.addObstacle(bodies::ContactSurface(fixed, L0, dimension), nullptr);
+    for (std::size_t p = 0; p < parts_.size(); ++p)
+        if (parts_[p].motion)
+            bodies_.addObstacle(bodies::ContactSurface(x0[p], L0, dimension), parts_[p].motion.get());
 }
 
 bool MovingWalls::hasBodies() const
@@ -189,8 +208,8 @@ bool MovingWalls::hasBodies() const
     return std::any_of(parts_.begin(), parts_.end(), [](const Part& p) { return p.body != nullptr; });
 }
 
-void MovingWalls::pushBodies(const ParticleSet& particles, const NeighbourList& list, scalar dt,
-                             std::size_t owned,
+void MovingWalls::pushBodies(const ParticleSet& particles, const NeighbourList& list, scalar t,
+                             scalar dt, std::size_t owned,
                              const std::function<void(std::vector<scalar>&)>& sum)
 {
     for (std::size_t p = 0; p < parts_.size(); ++p)
@@ -202,8 +221,8 @@ void MovingWalls::pushBodies(const ParticleSet& particles, const NeighbourList& 
                                  return i < owned && partOf(particles.id[i]) == part;
                              },
                              dt, sum);
-        parts_[p].body->drift(dt);
     }
+    bodies_.advance(t, dt);
 }
 
 void MovingWalls::writeBodies(const std::filesystem::path& directory) const

@@ -19,6 +19,7 @@
 // enters the dummies' pressure (g - a_wall, WallPressureAdami2012.hpp). A case without the file
 // has no moving part.
 
+#include "bodies/Bodies.hpp"
 #include "bodies/FloatingBody.hpp"
 #include "io/Case.hpp"
 #include "kernel/Kernel.hpp"
@@ -68,10 +69,11 @@ public:
     bool empty() const { return parts_.empty(); }
     bool hasBodies() const;
     /// The floating bodies' kicks from the load at the particles' present state (list: their
-    /// neighbours now), and their drift to the end of the step of dt.
+    /// neighbours now), and their motion, with their restraints and contacts, from t to the
+    /// end of the step of dt (bodies/Bodies.hpp).
     /// Decomposed: owned, this rank's own particles (the first of the set), and sum, the sum
     /// over the ranks.
-    void pushBodies(const ParticleSet& particles, const NeighbourList& list, scalar dt,
+    void pushBodies(const ParticleSet& particles, const NeighbourList& list, scalar t, scalar dt,
                     std::size_t owned, const std::function<void(std::vector<scalar>&)>& sum);
     /// The floating bodies' state into <directory>/bodies (a time's uniform/; nothing without
     /// bodies), and back from it (a FatalError naming the file if it is missing).
@@ -112,6 +114,7 @@ private:
     };
 
     std::vector<Part> parts_;
+    bodies::Bodies bodies_;              ///< the floating ones, with what they touch
     std::vector<RigidMotion> motions_;   ///< of each part at the time of the last moveTo
     std::vector<int> partOfId_;          ///< by id: the part a particle belongs to, or -1
     std::vector<int> referenceOfId_;     ///< by id: its entry in reference_, or -1

@@ -196,12 +196,12 @@ void Solver::pushBodies(scalar dt)
     PhaseTimer::Scope scope(timer_, "moving walls");
     if (!parallel_)
     {
-        movingWalls_.pushBodies(particles_, neighbours_, dt, particles_.size(), {});
+        movingWalls_.pushBodies(particles_, neighbours_, time_, dt, particles_.size(), {});
         return;
     }
     // each rank's own wall particles of the bodies, their neighbours with the halo's: every
     // pair once over the ranks, summed
-    movingWalls_.pushBodies(particles_, neighbours_, dt, parallel_->exchange().owned(),
+    movingWalls_.pushBodies(particles_, neighbours_, time_, dt, parallel_->exchange().owned(),
                             [this](std::vector<scalar>& values) {
                                 values = parallel_->communicator().sum(std::move(values));
                             });

@@ -1,0 +1,136 @@
+#include "bodies/Contact.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace mps::bodies {
+
+ContactLaw ContactLaw::read(const io::Dictionary& coeffs, scalar mass, scalar gravity, scalar L0)
+{
+    ContactLaw law;
+    law.stiffness = mass * (gravity > 0 ? gravity : 9.81) / (0.01 * L0);
+    if (!coeffs.found("contact")) return law;
+    const io::Dictionary& dict = coeffs.subDict("contact");
+    dict.checkKeywords({"stiffness", "restitution", "friction"});
+    law.stiffness = dict.getOrDefault<scalar>("stiffness", law.stiffness);
+    law.restitution = dict.getOrDefault<scalar>("restitution", law.restitution);
+    law.friction = dict.getOrDefault<scalar>("friction", law.friction);
+    if (!(law.stiffness > 0))
+        dict.fatal("the contact stiffness must be positive", dict.entry("stiffness").line);
+    if (!(law.restitution > 0 && law.restitution <= 1))
+        dict.fatal("the restitution must lie in (0, 1]", dict.entry("restitution").line);
+    if (!(law.friction >= 0))
+        dict.fatal("the friction coefficient must not be negative", dict.entry("friction").line);
+    return law;
+}
+
+ContactLaw ContactLaw::between(const ContactLaw& a, const ContactLaw& b)
+{
+    return {0.5 * (a.stiffness + b.stiffness), 0.5 * (a.restitution + b.restitution),
+            0.5 * (a.friction + b.friction)};
+}
+
+scalar ContactLaw::dampingRatio() const
+{
+    const scalar l = std::log(restitution);
+    return -l / std::sqrt(std::numbers::pi * std::numbers::pi + l * l);
+}
+
+std::array<long, 3> ContactSurface::cellOf(const Vector& x) const
+{
+    return {static_cast<long>(std::floor(x.x() / cell_)), static_cast<long>(std::floor(x.y() / cell_)),
+            dimension_ == 3 ? static_cast<long>(std::floor(x.z() / cell_)) : 0L};
+}
+
+long long ContactSurface::key(const std::array<long, 3>& c)
+{
+    constexpr long long offset = 1 << 20, bits = 21;
+    return ((c[0] + offset) << (2 * bits)) | ((c[1] + offset) << bits) | (c[2] + offset);
+}
+
+template <class F>
+void ContactSurface::forEachWithin(const Vector& x, scalar radius, F&& f) const
+{
+    const std::array<long, 3> c = cellOf(x);
+    const long reach = static_cast<long>(std::ceil(radius / cell_));
+    const long reachZ = dimension_ == 3 ? reach : 0;
+    for (long k = -reachZ; k <= reachZ; ++k)
+        for (long j = -reach; j <= reach; ++j)
+            for (long i = -reach; i <= reach; ++i)
+            {
+                const auto it = cells_.find(key({c[0] + i, c[1] + j, c[2] + k}));
+                if (it == cells_.end()) continue;
+                for (const int p : it->second)
+                    if ((points_[p] - x).squaredNorm() < radius * radius)
+                        if (!f(p)) return;
+            }
+}
+
+ContactSurface::ContactSurface(const vectorField& particles, scalar L0, int dimension)
+    : L0_(L0), cell_(1.5 * L0), dimension_(dimension)
+{
+    // the one-sided particles: s_j over the object's own particles within 2.1 L0
+    const scalar re = 2.1 * L0;
+    ContactSurface all;
+    all.cell_ = re;
+    all.dimension_ = dimension;
+    all.points_ = particles;
+    for (std::size_t j = 0; j < particles.size(); ++j)
+        all.cells_[all.key(all.cellOf(particles[j]))].push_back(static_cast<int>(j));
+    for (std::size_t j = 0; j < particles.size(); ++j)
+    {
+        Vector s = Vector::Zero();
+        scalar weights = 0;
+        all.forEachWithin(particles[j], re, [&](int k) {
+            const Vector d = particles[j] - particles[k];
+            const scalar r = d.norm();
+            if (r > 0)
+            {
+                s += d * (re / r - 1);
+                weights += re / r - 1;
+            }
+            return true;
+        });
+        // a flat face gives |s|/sum w = 0.49 L0 in 2-D, the inside 0
+        if (weights > 0 && s.norm() > 0.2 * L0 * weights)
+        {
+            points_.push_back(particles[j]);
+            normals_.push_back(s.normalized());
+        }
+    }
+    for (std::size_t j = 0; j < points_.size(); ++j)
+        cells_[key(cellOf(points_[j]))].push_back(static_cast<int>(j));
+}
+
+bool ContactSurface::near(const Vector& x, scalar radius) const
+{
+    bool found = false;
+    forEachWithin(x, radius, [&](int) {
+        found = true;
+        return false;
+    });
+    return found;
+}
+
+std::optional<ContactSurface::Touch> ContactSurface::touch(const Vector& x) const
+{
+    scalar weights = 0, penetration = 0;
+    Vector normal = Vector::Zero();
+    forEachWithin(x, 1.5 * L0_, [&](int j) {
+        const Vector d = x - points_[j];
+        const scalar h = d.dot(normals_[j]);
+        if (h < -0.5 * L0_) return true; // behind the surface particle: another face's
+        const scalar w = 1 - (d - h * normals_[j]).norm() / L0_;
+        if (w <= 0) return true;
+        weights += w;
+        penetration += w * (L0_ - h);
+        normal += w * normals_[j];
+        return true;
+    });
+    if (!(weights > 0)) return std::nullopt;
+    penetration /= weights;
+    if (!(penetration > 0) || !(normal.norm() > 0)) return std::nullopt;
+    return Touch{penetration, normal.normalized()};
+}
+
+} // namespace mps::bodies
