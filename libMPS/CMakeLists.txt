@@ -85,6 +85,7 @@ add_library(MPS SHARED
     functionObjects/SurgeFront.cpp
     functionObjects/WaterHeight.cpp
     functionObjects/Forces.cpp
+    functionObjects/SixDoFRigidBodyState.cpp
 )
 target_include_directories(MPS PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(MPS PRIVATE ${CHOLMOD_INCLUDE_DIR})

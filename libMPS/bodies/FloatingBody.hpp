@@ -60,6 +60,8 @@ public:
     /// The force and moment of the fluid and gravity the last push took (zero before).
     Vector slowForce() const;
     Vector slowMoment() const { return started_ ? lastLoad_.moment() : Vector::Zero(); }
+    /// The fluid's load the last push took (relaxed).
+    const boundaries::WallLoad& fluidLoad() const { return lastLoad_; }
     /// The restraints' force and moment on the body now, added to force and moment.
     void restrain(Vector& force, Vector& moment) const;
     /// The fastest rate of its restraints [1/s] (0 without).

@@ -3,7 +3,8 @@
 // written under postProcessing/<name>/<startTime>/, as in OpenFOAM. Each entry chooses its
 // model by `type` from the table functionObjects(): probes (Probes.hpp), pressureSensor
 // (PressureSensor.hpp), surgeFront (SurgeFront.hpp), waterHeight (WaterHeight.hpp),
-// freeSurfaceStatistics (FreeSurfaceStatistics.hpp).
+// freeSurfaceStatistics (FreeSurfaceStatistics.hpp), forces (Forces.hpp),
+// sixDoFRigidBodyState (SixDoFRigidBodyState.hpp).
 //
 // In a decomposed run (mpsFoam -parallel) every rank runs every function object at the same
 // steps (the schedules are the same on every rank) on the particles it owns: each computes its
@@ -25,6 +26,10 @@
 #include <memory>
 #include <optional>
 
+namespace mps::motion {
+class MovingWalls;
+}
+
 namespace mps::functionObjects {
 
 /// What every function object may need to know about the run.
@@ -36,6 +41,8 @@ struct RunInfo
     /// The ranks whose particles the function objects reduce over (one rank, no MPI, unless
     /// the run is decomposed).
     parallel::Communicator comm = {};
+    /// The run's moving parts and floating bodies at the current time (null: none known).
+    const motion::MovingWalls* movingWalls = nullptr;
 };
 
 /// One entry of functions { }: its writeControl decides when write() is called.

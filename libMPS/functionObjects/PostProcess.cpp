@@ -4,9 +4,12 @@
 #include "io/Time.hpp"
 #include "io/TimeDirectory.hpp"
 #include "kernel/KernelSetup.hpp"
+#include "motion/MovingWalls.hpp"
 #include "solver/PhysicalProperties.hpp"
 
+#include <filesystem>
 #include <iostream>
+#include <optional>
 
 namespace mps::functionObjects {
 
@@ -24,7 +27,13 @@ int postProcess(const io::Case& caseDir, const std::optional<word>& func,
     // so that the output goes to postProcessing/<name>/<first time>/
     std::cout << "\nCreate time\n" << std::endl;
     io::Time time(caseDir, selected.front());
-    const RunInfo run{caseDir, time, kernel};
+    // the floating bodies, for what reports them: their state read with each time
+    std::optional<motion::MovingWalls> walls;
+    if (std::filesystem::exists(caseDir.path("constant/motionProperties")))
+        walls.emplace(caseDir, io::readTimeDirectory(caseDir.root(), selected.front().name),
+                      motion::MovingWalls::BodyContext{kernel, properties.rho, properties.nu,
+                                                       properties.g});
+    const RunInfo run{caseDir, time, kernel, {}, walls ? &*walls : nullptr};
     FunctionObjectList functions(time.controlDict(), run, func);
     if (functions.size() == 0)
     {
@@ -38,6 +47,9 @@ int postProcess(const io::Case& caseDir, const std::optional<word>& func,
         const ParticleSet particles = io::readTimeDirectory(caseDir.root(), t.name);
         const auto state = io::readTimeState(caseDir.root(), t.name, t.value);
         time.restore(state.value, state.index, state.deltaT);
+        // the 0 directory's bodies are as the case defines them; a later time holds their state
+        if (walls && walls->hasBodies() && t.value > 0)
+            walls->readBodies(caseDir.root() / t.name / "uniform");
         std::cout << "\nTime = " << t.name << "  (" << particles.size() << " particles)"
                   << std::endl;
         functions.write(particles);

@@ -29,8 +29,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// The active particles as vertices with the point arrays p, U, n, type, id, freeSurface.
-vtkSmartPointer<vtkPolyData> polyData(const ParticleSet& particles)
+/// The active particles as vertices with the point arrays p, U, n, type, id, freeSurface, and
+/// movingPart when partOfId is given.
+vtkSmartPointer<vtkPolyData> polyData(const ParticleSet& particles, const std::vector<int>& partOfId)
 {
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();
@@ -44,6 +45,8 @@ vtkSmartPointer<vtkPolyData> polyData(const ParticleSet& particles)
     type->SetName("type");
     id->SetName("id");
     surface->SetName("freeSurface");
+    vtkNew<vtkIntArray> part;
+    part->SetName("movingPart");
 
     vtkIdType k = 0;
     for (std::size_t i = 0; i < particles.size(); ++i)
@@ -59,6 +62,11 @@ vtkSmartPointer<vtkPolyData> polyData(const ParticleSet& particles)
         type->InsertNextValue(static_cast<int>(particles.type[i]));
         id->InsertNextValue(static_cast<int>(particles.id[i]));
         surface->InsertNextValue(particles.freeSurface[i]);
+        if (!partOfId.empty())
+        {
+            const label n = particles.id[i];
+            part->InsertNextValue(n >= 0 && n < static_cast<label>(partOfId.size()) ? partOfId[n] : -1);
+        }
     }
 
     auto data = vtkSmartPointer<vtkPolyData>::New();
@@ -67,6 +75,7 @@ vtkSmartPointer<vtkPolyData> polyData(const ParticleSet& particles)
     for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{
              pressure, velocity, numberDensity, type, id, surface})
         data->GetPointData()->AddArray(a);
+    if (!partOfId.empty()) data->GetPointData()->AddArray(part);
     return data;
 }
 
@@ -191,7 +200,7 @@ void VTKWriter::writeSerial(const ParticleSet& particles, const std::string& fil
 {
     vtkNew<vtkXMLPolyDataWriter> writer;
     writer->SetFileName((directory_ / file).c_str());
-    writer->SetInputData(polyData(particles));
+    writer->SetInputData(polyData(particles, partOfId_));
     configure(*writer);
     if (!written(*writer))
         throw FatalError("VTK could not write \"" + (directory_ / file).string() + "\"");
@@ -217,7 +226,7 @@ void VTKWriter::writePiece(const ParticleSet& particles, const std::string& summ
     // the summary naming the pieces written
     vtkNew<PieceWriter> writer;
     writer->SetFileName((directory_ / summary).c_str());
-    writer->SetInputData(polyData(particles));
+    writer->SetInputData(polyData(particles, partOfId_));
     writer->SetUseSubdirectory(true);
     configure(*writer);
     writer->writeOn(comm_);

@@ -40,6 +40,10 @@ public:
 
     const std::filesystem::path& pvdPath() const { return pvd_; }
 
+    /// From now on each particle carries the point array movingPart: partOfId[id], its moving
+    /// part of constant/motionProperties (floating bodies included) numbered from 0, or -1.
+    void setMovingParts(std::vector<int> partOfId) { partOfId_ = std::move(partOfId); }
+
 private:
     void writeSerial(const ParticleSet& particles, const std::string& file) const;
     void writePiece(const ParticleSet& particles, const std::string& summary, label timeIndex);
@@ -58,6 +62,7 @@ private:
     std::vector<Item> items_;
     parallel::Communicator comm_;
     bool pieces_ = false; ///< false: one process writes everything
+    std::vector<int> partOfId_; ///< by id: the moving part (none: no movingPart array)
 };
 
 } // namespace mps::io

@@ -87,6 +87,33 @@ std::unique_ptr<MotionFunction> partMotion(const io::Case& caseDir, const word& 
     return selectMotion(parts.subDict(name));
 }
 
+std::vector<int> movingPartOfId(const io::Case& caseDir)
+{
+    if (!std::filesystem::exists(caseDir.path(file))) return {};
+    const io::Dictionary dict = caseDir.readDict(file);
+    const std::vector<generation::ParticleRegion> regions =
+        generation::readParticleRegions(caseDir);
+    label maxId = -1;
+    for (const auto& r : regions)
+        for (int k = 0; k < 3; ++k)
+            if (r.ids.count[k] > 0) maxId = std::max(maxId, r.ids.first[k] + r.ids.count[k] - 1);
+    std::vector<int> part(static_cast<std::size_t>(maxId + 1), -1);
+    int p = 0;
+    for (const std::string& name : dict.keys())
+    {
+        if (!dict.isDict(name)) continue;
+        for (const auto& ids : partRegions(dict.subDict(name), regions))
+            for (const ParticleType type : {ParticleType::wall, ParticleType::dummy})
+            {
+                const int k = type == ParticleType::wall ? 0 : 1;
+                for (label id = ids.first[k]; id < ids.first[k] + ids.count[k]; ++id)
+                    if (part[id] < 0) part[id] = p;
+            }
+        ++p;
+    }
+    return part;
+}
+
 MovingWalls::MovingWalls(const io::Case& caseDir, const ParticleSet& particles,
                          const BodyContext* bodies)
 {
@@ -206,6 +233,14 @@ MovingWalls::MovingWalls(const io::Case& caseDir, const ParticleSet& particles,
 bool MovingWalls::hasBodies() const
 {
     return std::any_of(parts_.begin(), parts_.end(), [](const Part& p) { return p.body != nullptr; });
+}
+
+std::vector<const bodies::FloatingBody*> MovingWalls::floatingBodies() const
+{
+    std::vector<const bodies::FloatingBody*> list;
+    for (const Part& part : parts_)
+        if (part.body) list.push_back(part.body.get());
+    return list;
 }
 
 void MovingWalls::pushBodies(const ParticleSet& particles, const NeighbourList& list, scalar t,

@@ -41,6 +41,10 @@ namespace mps::motion {
 std::unique_ptr<MotionFunction> partMotion(const io::Case& caseDir, const word& name,
                                            const io::Dictionary& dict, int line);
 
+/// By particle id: the moving part of constant/motionProperties its region belongs to (the
+/// parts numbered in the file's order from 0), or -1; empty without the file.
+std::vector<int> movingPartOfId(const io::Case& caseDir);
+
 class MovingWalls
 {
 public:
@@ -68,6 +72,8 @@ public:
 
     bool empty() const { return parts_.empty(); }
     bool hasBodies() const;
+    /// The floating bodies, in the file's order.
+    std::vector<const bodies::FloatingBody*> floatingBodies() const;
     /// The floating bodies' kicks from the load at the particles' present state (list: their
     /// neighbours now), and their motion, with their restraints and contacts, from t to the
     /// end of the step of dt (bodies/Bodies.hpp).

@@ -4,7 +4,9 @@
 //   immersion, within 3 % of its height, averaged over its heave;
 // - a neutrally buoyant box let go in the water stays where it is: its mean acceleration over
 //   1 s below 2 % of g.
-// - a run restarted while the box heaves reproduces the uninterrupted one bit for bit.
+// - a run restarted while the box heaves reproduces the uninterrupted one bit for bit;
+// - sixDoFRigidBodyState writes its state each step, postProcess the same from the times; the
+//   VTK and paraMPS's state show the box as a moving part.
 // All with accelerationRelaxation 0.1: the load on a body this light (7.2 and 14.4 kg per metre)
 // is noisy, 61 N/m about its mean of 70 taken step by step, 4.7 relaxed.
 
@@ -13,9 +15,15 @@
 #include "io/TimeDirectory.hpp"
 
 #include <gtest/gtest.h>
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
 
 #include <fstream>
 #include <map>
+#include <sstream>
 
 namespace fs = std::filesystem;
 using namespace mps;
@@ -131,4 +139,71 @@ TEST(RegressionFloatingBody, aRunRestartedWhileTheBoxHeavesReproducesTheUninterr
     test::expectRestartReproduces(straight, restarted, "0.2", "0.4");
     EXPECT_TRUE(fs::exists(restarted / "0.2" / "uniform" / "bodies"));
     EXPECT_NE(test::readText(restarted / "log.mpsFoam").find("Floating body box"), std::string::npos);
+}
+
+TEST(RegressionFloatingBody, theBodysStateIsWrittenEachStepAndPostProcessedAlikeFromTheTimes)
+{
+    // sixDoFRigidBodyState: a row per step in postProcessing/boxState/0/box.dat whose rows at
+    // the written times postProcess reproduces from their uniform/bodies; the VTK carries the
+    // box's particles as moving part 0
+    const fs::path c = tankWithABox("floatingBody-state", "500", 0.46, "0.2");
+    {
+        const fs::path file = c / "system" / "controlDict";
+        std::string text = test::readText(file);
+        text.insert(text.find("functions\n{\n") + 12,
+                    "    boxState { type sixDoFRigidBodyState; bodies (box); }\n");
+        std::ofstream(file) << text;
+    }
+    ASSERT_EQ(test::runApplication(c, "createParticles"), 0);
+    const auto run = test::serialRun(c);
+    ASSERT_EQ(run.status, 0) << run.output;
+    const fs::path dat = c / "postProcessing" / "boxState" / "0" / "box.dat";
+    const std::string solverRows = test::readText(dat);
+    EXPECT_NE(solverRows.find("# Time x y z roll pitch yaw Ux Uy Uz omegax omegay omegaz Fx Fy Fz"),
+              std::string::npos);
+    // the centre at 0.2 s as the time directory's state has it
+    const test::ProbeSeries series = test::readProbes(dat);
+    ASSERT_EQ(series.values.size(), 100u); // 0.2 s in steps of 0.002
+    ASSERT_EQ(series.values.back().size(), 15u);
+    const io::Dictionary bodies = io::Dictionary::read(c / "0.2" / "uniform" / "bodies", "bodies");
+    const Vector centre = bodies.subDict("bodies").subDict("box").get<Vector>("centreOfMass");
+    EXPECT_NEAR(series.values.back()[1], centre.y(), 1e-6);
+    EXPECT_LT(series.values.back()[1], 0.5); // it has moved: 0.46 + 0.04 at rest
+    // postProcess: one row per written time, each the solver's row of that time
+    ASSERT_EQ(test::runApplication(c, "postProcess"), 0);
+    const std::string postRows = test::readText(dat);
+    int compared = 0;
+    std::istringstream rows(postRows);
+    for (std::string row; std::getline(rows, row);)
+    {
+        if (row.empty() || row[0] == '#' || std::stod(row) == 0) continue;
+        EXPECT_NE(solverRows.find(row), std::string::npos) << row;
+        ++compared;
+    }
+    EXPECT_EQ(compared, 4); // 0.05, 0.1, 0.15, 0.2
+    // the VTK of the last write: the box's 9 x 4 particles are moving part 0, no other is one
+    const fs::path vtp = c / "VTK" / (c.filename().string() + "_100.vtp");
+    ASSERT_TRUE(fs::exists(vtp)) << vtp;
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName(vtp.c_str());
+    reader->Update();
+    vtkDataArray* part = reader->GetOutput()->GetPointData()->GetArray("movingPart");
+    ASSERT_NE(part, nullptr);
+    int box = 0, other = 0;
+    for (vtkIdType k = 0; k < part->GetNumberOfTuples(); ++k)
+    {
+        if (part->GetTuple1(k) == 0) ++box;
+        else if (part->GetTuple1(k) != -1) ++other;
+    }
+    EXPECT_EQ(box, 36);
+    EXPECT_EQ(other, 0);
+    // paraMPS shows them apart from the fixed walls
+    const auto state = test::runCommand(test::quoted(fs::path(MPS_SOURCE_DIR) / "bin" / "paraMPS") +
+                                            " -case " + test::quoted(c) + " -stateOnly",
+                                        c / "log.paraMPS");
+    ASSERT_EQ(state.status, 0) << state.output;
+    EXPECT_NE(state.output.find("moving parts (movingPart) in orange"), std::string::npos);
+    const std::string pvsm = test::readText(c / (c.filename().string() + ".pvsm"));
+    EXPECT_NE(pvsm.find("name=\"moving parts\""), std::string::npos);
+    EXPECT_NE(pvsm.find("name=\"fixed walls\""), std::string::npos);
 }

@@ -11,6 +11,7 @@
 #include "io/Time.hpp"
 #include "io/TimeDirectory.hpp"
 #include "io/VTKWriter.hpp"
+#include "motion/MovingWalls.hpp"
 #include "parallel/Communicator.hpp"
 #include "parallel/LaunchedRanks.hpp"
 #include "solver/CourantWarning.hpp"
@@ -184,7 +185,8 @@ int main(int argc, char* argv[])
         };
         // the function objects run on every rank, on the particles it owns, and reduce their
         // values over comm; rank 0 writes their files
-        const mps::functionObjects::RunInfo run{caseDir, time, solver.kernel(), comm};
+        const mps::functionObjects::RunInfo run{caseDir, time, solver.kernel(), comm,
+                                                  &solver.movingWalls()};
         std::optional<mps::functionObjects::FunctionObjectList> functions;
         std::optional<mps::io::VTKWriter> vtk;
         // rank 0's output set-up (or one rank's VTK) can fail where the other ranks' cannot:
@@ -195,6 +197,7 @@ int main(int argc, char* argv[])
                 vtk.emplace(caseDir.root(), time.value(), comm);
             else
                 vtk.emplace(caseDir.root(), time.value());
+            vtk->setMovingParts(mps::motion::movingPartOfId(caseDir));
         });
         // the start time's VTK file, unless a run before this one wrote it (rank 0's view of
         // the disk decides, for every rank)

@@ -7,6 +7,7 @@
 #include "io/TimeDirectory.hpp"
 #include "io/TimeSelector.hpp"
 #include "io/VTKWriter.hpp"
+#include "motion/MovingWalls.hpp"
 
 #include <iostream>
 #include <limits>
@@ -23,6 +24,7 @@ int main(int argc, char* argv[])
         const mps::io::Case caseDir(args.casePath());
         const auto times = mps::io::TimeSelector::fromArgs(args).selectTimes(caseDir.root());
         mps::io::VTKWriter writer(caseDir.root(), std::numeric_limits<double>::max());
+        writer.setMovingParts(mps::motion::movingPartOfId(caseDir));
         for (const auto& t : times)
         {
             const mps::ParticleSet particles = mps::io::readTimeDirectory(caseDir.root(), t.name);
