@@ -6,6 +6,14 @@
 
 namespace mps::bodies {
 
+void Bodies::add(FloatingBody& body)
+{
+    const int b = static_cast<int>(bodies_.size());
+    for (int a = 0; a < b; ++a)
+        between_[{a, b}] = ContactLaw::between(bodies_[a]->contactLaw(), body.contactLaw());
+    bodies_.push_back(&body);
+}
+
 void Bodies::addObstacle(ContactSurface surface, const motion::MotionFunction* motion)
 {
     if (!surface.empty()) obstacles_.push_back({std::move(surface), motion});
@@ -108,9 +116,7 @@ std::vector<Bodies::Load> Bodies::fastLoads(scalar t, scalar h)
         const Candidate& c = *t.candidate;
         FloatingBody& a = *bodies_[c.body];
         const bool twoBodies = c.other < 0;
-        const ContactLaw law =
-            twoBodies ? ContactLaw::between(a.contactLaw(), bodies_[-1 - c.other]->contactLaw())
-                      : a.contactLaw();
+        const ContactLaw& law = twoBodies ? between_.at({c.body, -1 - c.other}) : a.contactLaw();
         scalar mass = a.body().mass();
         if (twoBodies)
         {
@@ -119,7 +125,7 @@ std::vector<Bodies::Load> Bodies::fastLoads(scalar t, scalar h)
         }
         const scalar share = mass / static_cast<scalar>(count[{c.body, c.other}]);
         const scalar vn = t.velocity.dot(t.normal);
-        const scalar damping = 2 * law.dampingRatio() * std::sqrt(law.stiffness * share);
+        const scalar damping = 2 * law.dampingRatio * std::sqrt(law.stiffness * share);
         const scalar Fn = std::max(scalar(0), law.stiffness * t.penetration - damping * vn);
         Vector F = Fn * t.normal;
         const Vector vt = t.velocity - vn * t.normal;
@@ -159,7 +165,7 @@ void Bodies::advance(scalar t, scalar dt)
         if (pair.second < 0)
         {
             const FloatingBody& b = *bodies_[-1 - pair.second];
-            k = ContactLaw::between(a.contactLaw(), b.contactLaw()).stiffness;
+            k = between_.at({pair.first, -1 - pair.second}).stiffness;
             mass = mass * b.body().mass() / (mass + b.body().mass());
         }
         rate = std::max(rate, std::sqrt(k * static_cast<scalar>(n) / mass));

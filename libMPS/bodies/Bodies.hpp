@@ -15,6 +15,7 @@
 #include "bodies/FloatingBody.hpp"
 #include "motion/MotionFunction.hpp"
 
+#include <map>
 #include <vector>
 
 namespace mps::bodies {
@@ -25,7 +26,7 @@ public:
     Bodies() = default;
     explicit Bodies(scalar L0) : L0_(L0) {}
 
-    void add(FloatingBody& body) { bodies_.push_back(&body); }
+    void add(FloatingBody& body);
     /// An object the bodies touch: fixed (motion null) or moving as motion has it.
     void addObstacle(ContactSurface surface, const motion::MotionFunction* motion);
 
@@ -58,6 +59,7 @@ private:
     };
     scalar L0_ = 0;
     std::vector<FloatingBody*> bodies_;
+    std::map<std::pair<int, int>, ContactLaw> between_; ///< of two bodies, by their indices
     std::vector<Obstacle> obstacles_;
     std::vector<Candidate> candidates_;
     label substeps_ = 0, touching_ = 0;

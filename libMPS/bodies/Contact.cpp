@@ -1,15 +1,26 @@
 #include "bodies/Contact.hpp"
 
+#include <Eigen/Dense>
+
 #include <cmath>
 #include <numbers>
 
 namespace mps::bodies {
 
+namespace {
+scalar dampingRatioOf(scalar restitution);
+}
+
+ContactLaw ContactLaw::make(scalar stiffness, scalar restitution, scalar friction)
+{
+    return {stiffness, restitution, friction, dampingRatioOf(restitution)};
+}
+
 ContactLaw ContactLaw::read(const io::Dictionary& coeffs, scalar mass, scalar gravity, scalar L0)
 {
     ContactLaw law;
     law.stiffness = mass * (gravity > 0 ? gravity : 9.81) / (0.01 * L0);
-    if (!coeffs.found("contact")) return law;
+    if (!coeffs.found("contact")) return make(law.stiffness, law.restitution, law.friction);
     const io::Dictionary& dict = coeffs.subDict("contact");
     dict.checkKeywords({"stiffness", "restitution", "friction"});
     law.stiffness = dict.getOrDefault<scalar>("stiffness", law.stiffness);
@@ -21,20 +32,60 @@ ContactLaw ContactLaw::read(const io::Dictionary& coeffs, scalar mass, scalar gr
         dict.fatal("the restitution must lie in (0, 1]", dict.entry("restitution").line);
     if (!(law.friction >= 0))
         dict.fatal("the friction coefficient must not be negative", dict.entry("friction").line);
-    return law;
+    return make(law.stiffness, law.restitution, law.friction);
 }
 
 ContactLaw ContactLaw::between(const ContactLaw& a, const ContactLaw& b)
 {
-    return {0.5 * (a.stiffness + b.stiffness), 0.5 * (a.restitution + b.restitution),
-            0.5 * (a.friction + b.friction)};
+    return make(0.5 * (a.stiffness + b.stiffness), 0.5 * (a.restitution + b.restitution),
+                0.5 * (a.friction + b.friction));
 }
 
-scalar ContactLaw::dampingRatio() const
+namespace {
+
+/// The restitution of the spring-dashpot of damping ratio zeta that pushes but never pulls: in
+/// units of its frequency, penetration d'' = -(d + 2 zeta d') from d = 0, d' = 1 until its
+/// force d + 2 zeta d' comes to zero; e = -d' then (RK4, steps of 1e-3).
+scalar clippedRestitution(scalar zeta)
 {
-    const scalar l = std::log(restitution);
-    return -l / std::sqrt(std::numbers::pi * std::numbers::pi + l * l);
+    auto rate = [zeta](const Eigen::Vector2d& y) { return Eigen::Vector2d(y[1], -(y[0] + 2 * zeta * y[1])); };
+    Eigen::Vector2d y(0, 1);
+    const scalar h = 1e-3;
+    for (int k = 0; k < 100000; ++k)
+    {
+        const Eigen::Vector2d k1 = rate(y), k2 = rate(y + h / 2 * k1), k3 = rate(y + h / 2 * k2),
+                              k4 = rate(y + h * k3);
+        const Eigen::Vector2d next = y + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+        const scalar force = next[0] + 2 * zeta * next[1];
+        if (next[0] <= 0 || force <= 0)
+        {
+            // the release between the two: linear in the force (or the penetration)
+            const scalar before = y[0] <= 0 ? 0 : y[0] + 2 * zeta * y[1];
+            const scalar after = next[0] <= 0 ? next[0] : force;
+            const scalar f = before / (before - after);
+            return -(y[1] + f * (next[1] - y[1]));
+        }
+        y = next;
+    }
+    return 0;
 }
+
+// the damping ratio of a linear spring-dashpot gives e = exp(-zeta pi / sqrt(1 - zeta^2)) if
+// it may pull; one that only pushes lets go early (at zero force, before zero penetration)
+// and keeps more: zeta is found for the clipped restitution (bisection)
+scalar dampingRatioOf(scalar restitution)
+{
+    if (restitution >= 1) return 0;
+    scalar low = 0, high = 2;
+    for (int k = 0; k < 50; ++k)
+    {
+        const scalar zeta = 0.5 * (low + high);
+        (clippedRestitution(zeta) > restitution ? low : high) = zeta;
+    }
+    return 0.5 * (low + high);
+}
+
+} // namespace
 
 std::array<long, 3> ContactSurface::cellOf(const Vector& x) const
 {

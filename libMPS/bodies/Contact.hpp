@@ -12,7 +12,8 @@
 // bumps from its particles as a body slides on it).
 // Each touching particle takes the force F = F_n n + F_t (ContactLaw),
 //     F_n = max(0, k delta - c v_n),  c = 2 zeta sqrt(k m*/N),
-//     zeta = -ln e / sqrt(pi^2 + ln^2 e)    (restitution e of a spring-dashpot's impact),
+//     zeta such that the impact of this spring-dashpot (one that pushes only, released at
+//     zero force) ends at e of its closing speed, the restitution e (ContactLaw::dampingRatio),
 //     F_t = -min(mu F_n, m*/(8 N h) |v_t|) v_t/|v_t|   (Coulomb, regularised below
 //            8 h mu F_n N/m*: the tangential velocity at most halved in a substep),
 // v = v_n n + v_t the velocity of the particle relative to the other object's point there, m*
@@ -37,11 +38,13 @@ namespace mps::bodies {
 struct ContactLaw
 {
     scalar stiffness = 0, restitution = 0.5, friction = 0.3;
+    scalar dampingRatio = 0; ///< zeta of the restitution
 
+    /// With zeta of e (a bisection over 1-D impacts: compute once, keep).
+    static ContactLaw make(scalar stiffness, scalar restitution, scalar friction);
     static ContactLaw read(const io::Dictionary& coeffs, scalar mass, scalar gravity, scalar L0);
     /// Between two bodies: the mean of each coefficient.
     static ContactLaw between(const ContactLaw& a, const ContactLaw& b);
-    scalar dampingRatio() const;
 };
 
 /// The surface particles of a rigid object at t = 0 and their normals, where other objects'

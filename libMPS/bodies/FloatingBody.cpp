@@ -108,15 +108,13 @@ void FloatingBody::push(const boundaries::WallLoad& now, scalar dt)
     // OpenFOAM's accelerationRelaxation r: the load taken is r of this step's and 1 - r of the
     // one taken before (the first solve's is taken whole)
     const scalar r = started_ ? relaxation_ : 1.0;
-    // the first kick opens this step only: the step before took none to close
-    const scalar h = started_ ? lastDeltaT_ + dt : dt;
     started_ = true;
     lastLoad_.pressure = r * now.pressure + (1 - r) * lastLoad_.pressure;
     lastLoad_.viscous = r * now.viscous + (1 - r) * lastLoad_.viscous;
     lastLoad_.pressureMoment = r * now.pressureMoment + (1 - r) * lastLoad_.pressureMoment;
     lastLoad_.viscousMoment = r * now.viscousMoment + (1 - r) * lastLoad_.viscousMoment;
     // kick(F, tau, h) gives h/2 of the load: with h = dt_{n-1} + dt_n, the two half kicks at once
-    body_.kick(lastLoad_.force() + body_.mass() * g_, lastLoad_.moment(), h);
+    body_.kick(lastLoad_.force() + body_.mass() * g_, lastLoad_.moment(), lastDeltaT_ + dt);
     lastDeltaT_ = dt;
 }
 

@@ -88,7 +88,8 @@ struct Crossings
 
 TEST(Constraints, aLineHoldsTheCentreOfMassOnIt)
 {
-    // a 3-D box pushed obliquely moves along the line only, at F.d/m
+    // a 3-D box pushed obliquely moves along the line only, at F.d/m: a leapfrog whose first
+    // step took no load (FloatingBody.hpp), x_N = a dt^2 N (N + 1)/2 after N steps more
     World w(3, Vector(1, 2, 3));
     bodies::FloatingBody& body = w.add(
         "rho 500; constraints { heave { sixDoFRigidBodyMotionConstraint line; direction (0 2 0); } }",
@@ -97,7 +98,8 @@ TEST(Constraints, aLineHoldsTheCentreOfMassOnIt)
     w.step(0.01); // the first step waits for a load
     for (int k = 0; k < 100; ++k) w.step(0.01);
     const Vector d = body.body().centreOfMass() - c0;
-    EXPECT_NEAR(d.y(), 0.5 * 2 * 1.0 * 1.0, 1e-12);
+    const scalar leapfrog = 0.01 * 0.01 * 100 * 101 / 2.0;
+    EXPECT_NEAR(d.y(), 2 * leapfrog, 1e-12);
     EXPECT_EQ(d.x(), 0);
     EXPECT_EQ(d.z(), 0);
 }
@@ -112,8 +114,9 @@ TEST(Constraints, aPlaneHoldsTheCentreOfMassInIt)
     w.step(0.01);
     for (int k = 0; k < 100; ++k) w.step(0.01);
     const Vector d = body.body().centreOfMass() - c0;
-    EXPECT_NEAR(d.x(), 0.5, 1e-12);
-    EXPECT_NEAR(d.y(), 1.0, 1e-12);
+    const scalar leapfrog = 0.01 * 0.01 * 100 * 101 / 2.0;
+    EXPECT_NEAR(d.x(), leapfrog, 1e-12);
+    EXPECT_NEAR(d.y(), 2 * leapfrog, 1e-12);
     EXPECT_EQ(d.z(), 0);
 }
 
@@ -301,7 +304,7 @@ TEST(Contact, aBoxBouncesOffAFloorWithItsRestitution)
         EXPECT_NEAR(-impact / std::sqrt(2 * 9.81 * 0.1), 1, 0.01);
         std::cout << "restitution of a box bouncing off a floor: " << rebound / -impact << " ("
                   << e << " given)" << std::endl;
-        EXPECT_NEAR(rebound / -impact, e, 0.05);
+        EXPECT_NEAR(rebound / -impact, e, 0.02);
     }
 }
 
@@ -324,7 +327,7 @@ TEST(Contact, twoBodiesPushEachOtherApartAndKeepTheirMomentum)
     EXPECT_LT((p - p0).norm(), 1e-12 * p0.norm() + 1e-12);
     const scalar e = (b.body().velocity().x() - a.body().velocity().x()) / 1.5;
     std::cout << "restitution of two bodies meeting: " << e << " (0.8 given)" << std::endl;
-    EXPECT_NEAR(e, 0.8, 0.05);
+    EXPECT_NEAR(e, 0.8, 0.02);
 }
 
 TEST(Contact, twoBodiesMeetingOffCentreKeepTheirMomentumAndAngularMomentum)
