@@ -137,15 +137,30 @@ ParticleSet ParticleGenerator::build()
     ParticleSet out;
     removedFluid_ = removedBoundary_ = 0;
     solidOverlaps_.clear();
+    boundaryOverlaps_.clear();
     for (RegionCount& region : regions_) region.kept = {};
     for (ParticleType type : {ParticleType::wall, ParticleType::dummy})
         for (std::size_t i = 0; i < candidates_.size(); ++i)
         {
             const Candidate& c = candidates_[i];
             if (c.type != type) continue;
-            if (!boundary.emplace(c.site, i).second)
+            const auto [held, added] = boundary.emplace(c.site, i);
+            if (!added)
             {
                 ++removedBoundary_;
+                const std::size_t kept = candidates_[held->second].region;
+                if (kept != c.region)
+                {
+                    auto overlap = std::find_if(
+                        boundaryOverlaps_.begin(), boundaryOverlaps_.end(),
+                        [&](const BoundaryOverlap& o) {
+                            return o.keptRegion == kept && o.lostRegion == c.region;
+                        });
+                    if (overlap == boundaryOverlaps_.end())
+                        overlap = boundaryOverlaps_.insert(boundaryOverlaps_.end(),
+                                                           {kept, c.region, 0, lattice_.site(c.site)});
+                    ++overlap->count;
+                }
                 continue;
             }
             regions_[c.region].kept.note(type, static_cast<label>(out.size()));
@@ -263,7 +278,14 @@ ParticleSet generateParticles(const io::Dictionary& dict, scalar L0, int dimensi
                 d.entry("type").line);
     }
     if (made)
-        for (const RegionCount& c : counts) made->push_back({c.name, c.type, c.kept});
+    {
+        const std::size_t base = made->size();
+        for (const RegionCount& c : counts) made->push_back({c.name, c.type, c.kept, {}});
+        for (const BoundaryOverlap& o : generator.boundaryOverlaps())
+            for (const auto& [self, other] : {std::pair{o.keptRegion, o.lostRegion},
+                                              std::pair{o.lostRegion, o.keptRegion}})
+                (*made)[base + self].sharedSites.push_back({counts[other].name, o.count, o.first});
+    }
     log << "Removed " << generator.removedFluid() << " fluid particle(s) overlapping walls and "
         << generator.removedBoundary() << " duplicate boundary particle(s)\n";
     if (particles.count(ParticleType::fluid) == 0)

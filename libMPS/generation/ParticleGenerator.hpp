@@ -37,6 +37,14 @@ struct SolidOverlap
     Vector first;  ///< the position of the first of them
 };
 
+/// Two boundary regions that drew particles at the same lattice sites (the first region's kept).
+struct BoundaryOverlap
+{
+    std::size_t keptRegion, lostRegion;
+    label count = 0;
+    Vector first;  ///< the position of the first of them
+};
+
 /// Collects regions, then resolves overlaps: boundary particles win over fluid, and of two
 /// boundary particles at one lattice site the first (a wall before a dummy) is kept.
 class ParticleGenerator
@@ -72,6 +80,8 @@ public:
     label removedBoundary() const { return removedBoundary_; }
     /// Found by build(): per pair of regions, fluid that may not overlap a solid but does.
     const std::vector<SolidOverlap>& solidOverlaps() const { return solidOverlaps_; }
+    /// Found by build(): per pair of boundary regions, the sites both drew.
+    const std::vector<BoundaryOverlap>& boundaryOverlaps() const { return boundaryOverlaps_; }
 
 private:
     /// The first site of a box whose min is on a lattice line, and its sites per direction.
@@ -93,6 +103,7 @@ private:
     label removedFluid_ = 0;
     label removedBoundary_ = 0;
     std::vector<SolidOverlap> solidOverlaps_;
+    std::vector<BoundaryOverlap> boundaryOverlaps_;
 };
 
 /// Build the particles of a createParticlesDict (its regions { } dictionary and the

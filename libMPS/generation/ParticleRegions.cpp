@@ -57,7 +57,7 @@ std::vector<ParticleRegion> readParticleRegions(const io::Case& caseDir)
     for (const auto& name : regions.keys())
     {
         const io::Dictionary& r = regions.subDict(name);
-        ParticleRegion region{name, r.get<word>("type"), {}};
+        ParticleRegion region{name, r.get<word>("type"), {}, {}};
         for (int k = 0; k < 3; ++k)
         {
             const std::vector<label> range = r.get<std::vector<label>>(typeWords[k]);

@@ -31,6 +31,15 @@ struct ParticleRegion
 {
     word name, type;
     ParticleIds ids;
+    /// Where createParticles found another boundary region drawing at this one's sites (not
+    /// written to constant/particleRegions).
+    struct SharedSites
+    {
+        word region;
+        label count;
+        Vector first;
+    };
+    std::vector<SharedSites> sharedSites;
 };
 
 /// constant/particleRegions, as createParticles writes it.

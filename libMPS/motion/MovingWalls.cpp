@@ -87,6 +87,37 @@ std::unique_ptr<MotionFunction> partMotion(const io::Case& caseDir, const word& 
     return selectMotion(parts.subDict(name));
 }
 
+void checkBodiesStartClear(const io::Case& caseDir,
+                           const std::vector<generation::ParticleRegion>& regions, scalar L0)
+{
+    if (!std::filesystem::exists(caseDir.path(file))) return;
+    const io::Dictionary dict = caseDir.readDict(file);
+    for (const std::string& name : dict.keys())
+    {
+        if (!dict.isDict(name) || !dict.subDict(name).found("sixDoFRigidBodyMotionCoeffs")) continue;
+        const io::Dictionary& part = dict.subDict(name);
+        const std::vector<word> own = part.get<std::vector<word>>("regions");
+        for (const word& region : own)
+        {
+            const auto it = std::find_if(regions.begin(), regions.end(),
+                                         [&](const auto& r) { return r.name == region; });
+            if (it == regions.end()) continue; // mpsFoam names the unknown region
+            for (const auto& shared : it->sharedSites)
+            {
+                if (std::find(own.begin(), own.end(), shared.region) != own.end()) continue;
+                std::ostringstream s;
+                s << "floating body " << name << " starts overlapping region " << shared.region
+                  << ": " << shared.count << " lattice site(s) are drawn by both " << region
+                  << " and " << shared.region << ", the first at (" << shared.first.x() << ' '
+                  << shared.first.y() << ' ' << shared.first.z() << "); a body starts clear of "
+                  << "the walls and of the other bodies (particles a spacing L0 = " << L0
+                  << " m apart touch)";
+                part.fatal(s.str(), part.entry("regions").line);
+            }
+        }
+    }
+}
+
 std::vector<int> movingPartOfId(const io::Case& caseDir)
 {
     if (!std::filesystem::exists(caseDir.path(file))) return {};

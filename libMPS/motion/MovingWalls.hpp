@@ -21,6 +21,7 @@
 
 #include "bodies/Bodies.hpp"
 #include "bodies/FloatingBody.hpp"
+#include "generation/ParticleRegions.hpp"
 #include "io/Case.hpp"
 #include "kernel/Kernel.hpp"
 #include "motion/MotionFunction.hpp"
@@ -40,6 +41,12 @@ namespace mps::motion {
 /// part names dict's keyword at line.
 std::unique_ptr<MotionFunction> partMotion(const io::Case& caseDir, const word& name,
                                            const io::Dictionary& dict, int line);
+
+/// createParticles' check of the floating bodies of constant/motionProperties (if the case has
+/// one) against the regions it drew: a body's region that shares lattice sites with a region of
+/// another part or of the fixed walls starts overlapping it, an error naming the part.
+void checkBodiesStartClear(const io::Case& caseDir,
+                           const std::vector<generation::ParticleRegion>& regions, scalar L0);
 
 /// By particle id: the moving part of constant/motionProperties its region belongs to (the
 /// parts numbered in the file's order from 0), or -1; empty without the file.

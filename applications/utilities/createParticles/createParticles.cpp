@@ -7,6 +7,7 @@
 #include "generation/Region.hpp"
 #include "io/Case.hpp"
 #include "io/TimeDirectory.hpp"
+#include "motion/MovingWalls.hpp"
 #include "solver/PhysicalProperties.hpp"
 
 #include <filesystem>
@@ -42,6 +43,7 @@ int main(int argc, char* argv[])
             dict, properties.L0, properties.dimension, properties.rho, properties.g, std::cout,
             caseDir.root() / "VTK" / "surfaces", &regions);
 
+        mps::motion::checkBodiesStartClear(caseDir, regions, properties.L0);
         std::cout << "Particles: " << particles.count(mps::ParticleType::fluid) << " fluid, "
                   << particles.count(mps::ParticleType::wall) << " wall, "
                   << particles.count(mps::ParticleType::dummy) << " dummy, " << particles.size()

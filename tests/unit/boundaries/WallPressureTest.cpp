@@ -256,7 +256,7 @@ TEST(WallPressureAdami2012, aMovingTanksDummiesTakeTheApparentGravityGMinusTheWa
     for (std::size_t i = 0; i < c.particles.size(); ++i)
         if (!c.particles.isFluid(i)) tank.note(c.particles.type[i], c.particles.id[i]);
     const io::Case caseDir(root);
-    generation::writeParticleRegions(caseDir, {{"tank", "tank", tank}});
+    generation::writeParticleRegions(caseDir, {{"tank", "tank", tank, {}}});
     io::writeTimeDirectory(root, "0", c.particles, {}, io::WriteFormat::binary, 17);
     std::ofstream(root / "system" / "controlDict")
         << "FoamFile { version 2.0; format ascii; class dictionary; object controlDict; }\n"
