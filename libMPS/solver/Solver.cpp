@@ -193,7 +193,7 @@ void Solver::moveWalls(scalar t)
 void Solver::pushBodies(scalar dt)
 {
     if (!movingWalls_.hasBodies()) return;
-    PhaseTimer::Scope scope(timer_, "moving walls");
+    PhaseTimer::Scope scope(timer_, "floating bodies");
     if (!parallel_)
     {
         movingWalls_.pushBodies(particles_, neighbours_, time_, dt, particles_.size(), {});

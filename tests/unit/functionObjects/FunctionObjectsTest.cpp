@@ -7,7 +7,9 @@
 #include "functionObjects/Probes.hpp"
 #include "functionObjects/SurgeFront.hpp"
 #include "functionObjects/WaterHeight.hpp"
+#include "io/TimeDirectory.hpp"
 #include "kernel/KernelSetup.hpp"
+#include "motion/MovingWalls.hpp"
 
 #include <Eigen/LU>
 #include <gtest/gtest.h>
@@ -126,21 +128,25 @@ TEST(WaterHeight, aVerticalGaugeAtXYIn3DAndAtXIn2D)
 
 namespace {
 
-/// A case with a controlDict holding functions { functions }, a time and a kernel for it.
+/// A case with a controlDict holding functions { functions }, a time and a kernel for it, and
+/// a floating body (the first 5 particles of a 5 x 5 lattice, region box).
 struct FunctionObjectCase
 {
     io::Case caseDir;
     io::Dictionary controlDict;
     io::Time time;
     kernel::Kernel kernel;
-    functionObjects::RunInfo run{caseDir, time, kernel};
+    motion::MovingWalls walls;
+    functionObjects::RunInfo run{caseDir, time, kernel, {}, &walls};
 
     FunctionObjectCase(const std::string& name, const std::string& functions, int dimension = 2)
         : caseDir(write(name, functions)), controlDict(caseDir.readDict("system/controlDict")),
           time(caseDir, {0, "0"}),
           kernel(kernel::readKernel(io::Dictionary::parse("kernel koshizukaOka;", "mpsSchemes",
                                                           "system/mpsSchemes"),
-                                    0.01, dimension))
+                                    0.01, dimension)),
+          walls(caseDir, io::readTimeDirectory(caseDir.root(), "0"),
+                motion::MovingWalls::BodyContext{kernel, 1000, 1e-6, Vector(0, -9.81, 0)})
     {
     }
 
@@ -153,7 +159,13 @@ struct FunctionObjectCase
         // what forces reads: the regions' particles (the first 5 of a lattice as walls), rho, g
         fs::create_directories(root / "constant");
         std::ofstream(root / "constant" / "particleRegions")
-            << "regions { tank { type tank; wall (0 5); dummy (5 0); fluid (5 20); } }\n";
+            << "regions { tank { type tank; wall (0 5); dummy (5 0); fluid (5 20); }\n"
+            << "          box { type solidBox; wall (0 5); dummy (5 0); fluid (0 0); } }\n";
+        std::ofstream(root / "constant" / "motionProperties")
+            << "box { regions (box); sixDoFRigidBodyMotionCoeffs { rho 500; } }\n";
+        ParticleSet initial = test::lattice(5, 5, 0.01);
+        for (int i = 0; i < 5; ++i) initial.type[i] = ParticleType::wall;
+        io::writeTimeDirectory(root, "0", initial, {0, 0, 0}, io::WriteFormat::ascii, 8);
         std::ofstream(root / "constant" / "transportProperties") << "rho 1000;\nnu 1e-6;\n";
         std::ofstream(root / "constant" / "g") << "value (0 -9.81 0);\n";
         std::ofstream(root / "system" / "controlDict")
@@ -171,6 +183,7 @@ const std::map<word, std::string> minimalEntries{
     {"surgeFront", "type surgeFront;"},
     {"waterHeight", "type waterHeight; gauges (0.02);"},
     {"freeSurfaceStatistics", "type freeSurfaceStatistics;"},
+    {"sixDoFRigidBodyState", "type sixDoFRigidBodyState;"},
 };
 
 /// The message of the FatalError (or FatalIOError) that f throws.
@@ -266,8 +279,8 @@ TEST(FunctionObjectSelection, unknownTypeIsAnErrorListingTheTypes)
     FunctionObjectCase c("unknownType", "    probes { type sensor; }\n");
     EXPECT_EQ(errorMessage([&] { functionObjects::FunctionObjectList(c.controlDict, c.run); }),
               "Unknown type 'sensor' in dictionary \"system/controlDict/functions/probes\"\n\n"
-              "Valid type words are :\n6\n(\n    forces\n    freeSurfaceStatistics\n    pressureSensor\n"
-              "    probes\n"
+              "Valid type words are :\n7\n(\n    forces\n    freeSurfaceStatistics\n    pressureSensor\n"
+              "    probes\n    sixDoFRigidBodyState\n"
               "    surgeFront\n    waterHeight\n)\n");
 }
 
