@@ -120,7 +120,8 @@ void ContactSurface::forEachWithin(const Vector& x, scalar radius, F&& f) const
 ContactSurface::ContactSurface(const vectorField& particles, scalar L0, int dimension)
     : L0_(L0), cell_(1.5 * L0), dimension_(dimension)
 {
-    // the one-sided particles: s_j over the object's own particles within 2.1 L0
+    // the one-sided particles: s_j = sum_k (x_j - x_k)(re/r - 1) over the object's own
+    // particles within re = 2.1 L0
     const scalar re = 2.1 * L0;
     ContactSurface all;
     all.cell_ = re;
@@ -143,11 +144,7 @@ ContactSurface::ContactSurface(const vectorField& particles, scalar L0, int dime
             return true;
         });
         // a flat face gives |s|/sum w = 0.49 L0 in 2-D, the inside 0
-        if (weights > 0 && s.norm() > 0.2 * L0 * weights)
-        {
-            points_.push_back(particles[j]);
-            normals_.push_back(s.normalized());
-        }
+        if (weights > 0 && s.norm() > 0.2 * L0 * weights) points_.push_back(particles[j]);
     }
     for (std::size_t j = 0; j < points_.size(); ++j)
         cells_[key(cellOf(points_[j]))].push_back(static_cast<int>(j));
@@ -165,23 +162,29 @@ bool ContactSurface::near(const Vector& x, scalar radius) const
 
 std::optional<ContactSurface::Touch> ContactSurface::touch(const Vector& x) const
 {
-    scalar weights = 0, penetration = 0;
-    Vector normal = Vector::Zero();
+    // the overlap of the particle's cell with each surface cell near it, the product of the
+    // overlaps along the lattice's axes (the cells as they lie at t = 0), each pushing along
+    // the axis of its least overlap
+    scalar penetration = 0;
+    Vector push = Vector::Zero();
     forEachWithin(x, 1.5 * L0_, [&](int j) {
         const Vector d = x - points_[j];
-        const scalar h = d.dot(normals_[j]);
-        if (h < -0.5 * L0_) return true; // behind the surface particle: another face's
-        const scalar w = 1 - (d - h * normals_[j]).norm() / L0_;
-        if (w <= 0) return true;
-        weights += w;
-        penetration += w * (L0_ - h);
-        normal += w * normals_[j];
+        scalar overlap = 1;
+        int least = 0;
+        for (int k = 0; k < dimension_; ++k)
+        {
+            const scalar o = L0_ - std::abs(d[k]);
+            if (o <= 0) return true;
+            overlap *= o / L0_;
+            if (o < L0_ - std::abs(d[least])) least = k;
+        }
+        const scalar depth = overlap * L0_; // the overlapping volume over a cell's face
+        penetration += depth;
+        push[least] += (d[least] < 0 ? -1.0 : 1.0) * depth;
         return true;
     });
-    if (!(weights > 0)) return std::nullopt;
-    penetration /= weights;
-    if (!(penetration > 0) || !(normal.norm() > 0)) return std::nullopt;
-    return Touch{penetration, normal.normalized()};
+    if (!(penetration > 0) || !(push.norm() > 0)) return std::nullopt;
+    return Touch{penetration, push.normalized()};
 }
 
 } // namespace mps::bodies

@@ -355,3 +355,24 @@ TEST(Contact, twoBodiesMeetingOffCentreKeepTheirMomentumAndAngularMomentum)
     EXPECT_LT((L - L0).norm(), 1e-9 * p0.norm() * 0.1);
     EXPECT_GT(std::abs(b.body().angularVelocity().z()), 0.1); // they did turn each other
 }
+
+TEST(Contact, threeCubesStackedOnAFloorStayStacked)
+{
+    // 3-D: three 0.1 m cubes of 800 kg/m^3 stacked touching (faces a spacing apart) on a
+    // floor: after 0.5 s each is where it started to 1 % of L0, untilted
+    World w(3, Vector(0, 0, -9.81));
+    w.floor(block(Vector(-0.1, -0.1, -0.03), 0.3, 0.3, 0.03));
+    std::vector<bodies::FloatingBody*> stack;
+    for (int k = 0; k < 3; ++k)
+        stack.push_back(&w.add("rho 800; contact { restitution 0.6; friction 0.15; }",
+                               block(Vector(0, 0, 0.1 * k), 0.1, 0.1, 0.1)));
+    for (int k = 0; k < 500; ++k) w.step(0.001);
+    for (int k = 0; k < 3; ++k)
+    {
+        const bodies::RigidBody& cube = stack[k]->body();
+        const scalar moved = (cube.centreOfMass() - Vector(0.05, 0.05, 0.05 + 0.1 * k)).norm();
+        std::cout << "cube " << k << " of the stack moved " << moved / L0 << " L0" << std::endl;
+        EXPECT_LT(moved, 0.01 * L0) << "cube " << k;
+        EXPECT_LT(Eigen::AngleAxisd(cube.rotation()).angle(), 1e-6) << "cube " << k;
+    }
+}
