@@ -83,7 +83,8 @@ def reference(name, quantity):
     return columns[keys[0]], columns[keys[1]]
 
 
-fekkenD, moyoD = reference("fekken_2004", "displacement"), reference("moyo_greenhow_2000", "displacement")
+fekkenD = reference("fekken_2004", "displacement")
+moyoD = reference("moyo_greenhow_2000", "displacement")
 fekkenV, moyoV = reference("fekken_2004", "velocity"), reference("moyo_greenhow_2000", "velocity")
 
 
@@ -95,10 +96,14 @@ def band(T):
 
 
 def outsideBand(T, d):
-    """The largest distance of d outside the widened band over 0 < T <= criterionEnd [m]."""
+    """The largest distance of d outside the widened band over 0 < T <= criterionEnd [m], and
+    the T where it is; the first T outside the band (None: never)."""
     inside = (T > 0) & (T <= criterionEnd + 1e-9)
     lo, hi = band(T[inside])
-    return max(0.0, np.max(lo - widening - d[inside]), np.max(d[inside] - hi - widening))
+    beyond = np.maximum(0.0, np.maximum(lo - widening - d[inside], d[inside] - hi - widening))
+    k = int(np.argmax(beyond))
+    first = T[inside][np.argmax(beyond > 0)] if beyond.max() > 0 else None
+    return beyond[k], T[inside][k], first
 
 
 results = {}
@@ -106,8 +111,7 @@ for v in variants:
     t, y, vy = bodyState(v)
     T, d, V = t * tScale, y - centre0, vy / vScale
     a0 = -np.interp(0.1, t, vy) / 0.1 / g
-    results[v] = dict(T=T, d=d, V=V, a0=a0, reached=T[-1],
-                      outside=outsideBand(T, d) if T[-1] >= criterionEnd - 1e-6 else None)
+    results[v] = dict(T=T, d=d, V=V, a0=a0, reached=T[-1], outside=outsideBand(T, d))
 
 fig, axes = plt.subplots(1, 2, figsize=(13, 5))
 Tgrid = np.linspace(0, 8, 801)
@@ -152,13 +156,23 @@ plt.close(fig)
 
 if variants:
     shots = [T / tScale for T in (0.0, 2.0, 4.0, 6.0)]
-    mpspost.plotSnapshots(variants[0], shots, (-5, 5), (6, 16.5), 1.5e5,
-                          f"{labels[variants[0]]}: particles at T = 0, 2, 4, 6",
+    mpspost.plotSnapshots(variants[0], shots, (-5, 5), (6, 16.5), 1.0e5,
+                          f"{labels[variants[0]]}: the written times nearest T = 0, 2, 4, 6",
                           "floatingCylinder-snapshots.png", (2, 2))
 
 
 def at(r, Tk, key="d"):
     return np.interp(Tk, r["T"], r[key]) if r["reached"] >= Tk - 1e-6 else np.nan
+
+
+def verdict(r):
+    """The criterion's outcome: passes, or how far outside the band, where and from when."""
+    beyond, where, first = r["outside"]
+    short = r["reached"] < criterionEnd - 1e-6
+    if beyond == 0:
+        return f"run stopped at T = {r['reached']:.2f}, inside to there" if short else "0 (passes)"
+    return (f"{beyond:.3f} at T = {where:.2f} (fails; outside from T = {first:.2f}"
+            + (f"; run stopped at T = {r['reached']:.2f})" if short else ")"))
 
 
 def row(f):
@@ -170,14 +184,14 @@ print("|---|---|---|" + "---|" * len(variants))
 for Tk in checkTimes:
     f, m = np.interp(Tk, *fekkenD), np.interp(Tk, *moyoD)
     print(f"| displacement / R at T = {Tk:g} | {f:.3f} | {m:.3f} | "
-          + row(lambda r: f"{at(r, Tk):.3f} ({at(r, Tk) - f:+.3f} / {at(r, Tk) - m:+.3f})") + " |")
+          + row(lambda r: "not reached" if np.isnan(at(r, Tk)) else
+                f"{at(r, Tk):.3f} ({at(r, Tk) - f:+.3f} / {at(r, Tk) - m:+.3f})") + " |")
 for Tk in checkTimes:
     f, m = np.interp(Tk, *fekkenV), np.interp(Tk, *moyoV)
     print(f"| V at T = {Tk:g} | {f:.3f} | {m:.3f} | "
-          + row(lambda r: f"{at(r, Tk, 'V'):.3f}") + " |")
+          + row(lambda r: "not reached" if np.isnan(at(r, Tk)) else f"{at(r, Tk, 'V'):.3f}") + " |")
 print(f"| displacement outside the band +- 0.05 R, 0 < T <= 6 [m] | | | "
-      + row(lambda r: "not reached" if r["outside"] is None else
-            ("0 (passes)" if r["outside"] == 0 else f"{r['outside']:.3f} (fails)")) + " |")
+      + row(lambda r: verdict(r)) + " |")
 print(f"| mean acceleration over the first 0.1 s / g (theory {a0Theory:.3f}) | "
       f"{-(np.interp(0.1 * tScale, *fekkenV) - fekkenV[1][0]) / (0.1 * tScale):.3f} | "
       f"{-(np.interp(0.1 * tScale, *moyoV) - moyoV[1][0]) / (0.1 * tScale):.3f} | "
