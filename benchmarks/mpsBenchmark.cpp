@@ -11,6 +11,9 @@
 //     build/bin/mpsBenchmark --benchmark_filter=MovingWalls  tutorials/sloshing at its own
 //                                                  spacing, the tank fixed and rolling: the
 //                                                  moving walls' share, per phase
+//     build/bin/mpsBenchmark --benchmark_filter=FloatingBodies  tutorials/floatingCylinder and
+//                                                  damBreakCubes at their own spacing: the
+//                                                  floating bodies' share, per phase
 // Environment: MPS_BENCH_STEPS (measured steps, default 50), MPS_BENCH_WARMUP (default 200),
 // MPS_BENCH_BOOMERAMG_COEFFS (entries of BoomerAMGCoeffs, e.g. "setupInterval 4;"),
 // MPS_BENCH_SOLUTION (entries appended to system/mpsSolution, e.g. "neighbourSkin 0.3;").
@@ -236,6 +239,28 @@ void MovingWalls(benchmark::State& state)
     runDamBreak(state, L0, "", "", Setup{"sloshing", 2, L0, dt, moving});
 }
 
+/// A tutorial with floating bodies at its own spacing and first step: the bodies' share of the
+/// step (the phase "floating bodies": their load, kicks, substeps and contacts; "moving walls":
+/// placing their particles).
+void FloatingBodies(benchmark::State& state)
+{
+    static const char* tutorials[] = {"floatingCylinder", "damBreakCubes"};
+    const std::string name = tutorials[state.range(0)];
+    const fs::path tutorial = fs::path(MPS_SOURCE_DIR) / "tutorials" / name;
+    if (!fs::exists(tutorial / "constant" / "motionProperties"))
+    {
+        state.SkipWithError(("no tutorials/" + name + " with constant/motionProperties").c_str());
+        return;
+    }
+    const io::Case source(tutorial);
+    const io::Dictionary particleProperties = source.readDict("constant/particleProperties");
+    const scalar L0 = particleProperties.get<scalar>("L0");
+    const int dimension = particleProperties.get<int>("dimension");
+    const scalar dt = source.readDict("system/controlDict").get<scalar>("deltaT");
+    state.SetLabel(name);
+    runDamBreak(state, L0, "", "", Setup{name, dimension, L0, dt, true});
+}
+
 } // namespace
 
 // spacing in units of 0.1 mm: 0.01, 0.005, 0.0025 m
@@ -248,6 +273,7 @@ BENCHMARK(BoomerAMG)->Arg(100)->Arg(50)->Arg(25)->Iterations(1)->UseManualTime()
     ->Unit(benchmark::kSecond);
 BENCHMARK(DamBreak3D)->DenseRange(0, 1)->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
 BENCHMARK(MovingWalls)->DenseRange(0, 1)->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
+BENCHMARK(FloatingBodies)->DenseRange(0, 1)->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
 // a coarse, quick case for the smoke test
 BENCHMARK(DamBreak)->Name("Smoke")->Arg(400)->Iterations(1)->UseManualTime();
 
