@@ -18,7 +18,6 @@ tests/regression/FloatingCylinderTest.cpp):
   mass of impulsive motion, rho_w pi R^2 / 2.
 """
 import os
-import re
 import sys
 
 import matplotlib
@@ -47,31 +46,20 @@ colours = {"enhanced": "tab:olive", "improved": "tab:blue", "original": "tab:red
 labels = {"enhanced": "enhanced preset", "improved": "improved MPS", "original": "original MPS",
           "fine": "enhanced preset, L0 = 0.025 m"}
 
-_number = r"([-+0-9.eE]+|-?nan|-?inf)"
-_vector = r"\(\s*" + r"\s+".join([_number] * 3) + r"\s*\)"
-_bodyLine = re.compile(r"^Floating body cylinder: centre of mass " + _vector + r", velocity " +
-                       _vector)
-
-
 def bodyState(case):
-    """The cylinder's centre and velocity at every step of the run, from the solver's log
-    (`report on`: a line "Floating body cylinder: centre of mass (...), velocity (...)" after
-    each "Time = t"); a restart's log (appended) replaces the rows from its start on.
-    Returns t, y, vy (numpy arrays)."""
+    """The cylinder's centre and velocity at every step of the run, from the function object
+    sixDoFRigidBodyState (postProcessing/cylinderState/<start>/cylinder.dat: Time x y z roll
+    pitch yaw Ux Uy Uz ...); a restart's rows (a later start directory) replace the rows from
+    its start on. Returns t, y, vy (numpy arrays)."""
+    root = os.path.join(case, "postProcessing", "cylinderState")
+    starts = sorted(os.listdir(root), key=float) if os.path.isdir(root) else []
     rows = []
-    time = None
-    with open(os.path.join(case, "log.mpsFoam")) as f:
-        for line in f:
-            if line.startswith("Time = "):
-                time = float(line.split()[2])
-                continue
-            match = _bodyLine.match(line)
-            if match and time is not None:
-                while rows and rows[-1][0] >= time:
-                    rows.pop()
-                rows.append((time, float(match.group(2)), float(match.group(5))))
-                time = None
-    rows = [(0.0, centre0, 0.0)] + rows
+    for start in starts:
+        table = np.loadtxt(os.path.join(root, start, "cylinder.dat"), comments="#", ndmin=2)
+        if not len(table):
+            continue
+        rows = [r for r in rows if r[0] < table[0, 0]] + [(r[0], r[2], r[8]) for r in table]
+    rows = [(0.0, centre0, 0.0)] + [r for r in rows if r[0] > 0]
     table = np.array(rows)
     return table[:, 0], table[:, 1], table[:, 2]
 
