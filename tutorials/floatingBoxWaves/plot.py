@@ -35,12 +35,12 @@ import mpspost  # noqa: E402
 period = 1.2               # the waves' period [s]
 depth = 0.4                # still water [m]
 gaugeX = (1.0, 1.6)
-variants = [v for v in ("improved", "enhanced", "original", "fine")
+variants = [v for v in ("enhanced", "improved", "original", "fine")
             if os.path.isfile(os.path.join(v, "log.mpsFoam"))]
 colours = {"improved": "tab:blue", "enhanced": "tab:olive", "original": "tab:red",
            "fine": "tab:purple"}
 labels = {"improved": "improved MPS", "enhanced": "enhanced preset", "original": "original MPS",
-          "fine": "L0 = 0.005 m"}
+          "fine": "enhanced, L0 = 0.005 m"}
 
 _number = r"([-+0-9.eE]+|-?nan|-?inf)"
 _bodyLine = re.compile(r"^Floating body (\S+): centre of mass \(\s*" + r"\s+".join([_number] * 3) +
