@@ -73,6 +73,7 @@ add_executable(testTutorials regression/TutorialTest.cpp regression/BadInputTest
                              regression/CiemitoFlumeTest.cpp regression/MovingWallsTest.cpp
                              regression/SloshingTest.cpp
                              regression/WavemakerTest.cpp regression/FloatingBodyTest.cpp
+                             regression/DamBreakCubesTest.cpp
                              regression/CaseRunner.cpp regression/main.cpp)
 # VTK: the parallel test reads the .pvtp pieces with VTK's reader
 target_link_libraries(testTutorials PRIVATE MPS GTest::gtest ${VTK_LIBRARIES})
@@ -102,6 +103,7 @@ mps_tutorial_test(regression.movingWalls "RegressionMovingWalls.*" regression)
 mps_tutorial_test(regression.floatingBody "RegressionFloatingBody.*" regression)
 mps_tutorial_test(regression.sloshing "RegressionSloshing.*" regression)
 mps_tutorial_test(regression.wavemaker "RegressionWavemaker.*" regression)
+mps_tutorial_test(regression.damBreakCubes "RegressionDamBreakCubes.*" regression)
 # ParaView loading the state, skipped where paraview or xvfb-run is absent, in an entry of its
 # own: the state-file tests beside it run everywhere
 mps_tutorial_test(regression.paraMPS
@@ -128,6 +130,7 @@ mps_tutorial_test(validation.originalMPS "ValidationOriginalMPS.*" validation)
 mps_tutorial_test(validation.damBreak3D "ValidationDamBreak3D.*" validation)
 mps_tutorial_test(validation.sloshing "ValidationSloshing.*" validation)
 mps_tutorial_test(validation.wavemaker "ValidationWavemaker.*" validation)
+mps_tutorial_test(validation.damBreakCubes "ValidationDamBreakCubes.*" validation)
 # every preset on every 2-D tutorial to three times its end time (tens of minutes)
 foreach(tutorial hydrostatic damBreak damBreakWithObstacle)
     mps_tutorial_test(validation.longRun.${tutorial}
