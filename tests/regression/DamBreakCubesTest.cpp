@@ -2,8 +2,10 @@
 // in contact with the tank and with each other (constant/motionProperties).
 //   Regression (coarse, seconds):
 //   - the tutorial's cube (L0 = 0.025 m, 2.7 kg) resting on the floor of a dry tank stays at
-//     rest on it for 0.5 s: its centre sinks less than 0.01 L0 and moves less than 1e-6 m
-//     sideways (a cup of water beside the tank: a case needs fluid);
+//     rest on it for 0.5 s: its centre sinks or rises less than 0.01 L0 and moves less than
+//     1e-6 m sideways (a cup of water beside the tank: a case needs fluid);
+//   - the stack of three in the same tank, started one L0 apart, settles by 0.3 s, the cubes
+//     0.25-0.5 L0 apart (0.41 when written), upright above each other;
 //   - the coarse flood (the tutorial at L0 = 0.05 m, to 1.5 s) leaves the cube where it is
 //     until the front reaches it, then moves it downstream (by 0.54 m at 1.5 s when written;
 //     asked: 0.3 to 1.5 m), upright and on the floor; no particle is lost.
@@ -152,55 +154,115 @@ std::string deactivated(const fs::path& caseDir)
 
 } // namespace
 
-TEST(RegressionDamBreakCubes, aCubeRestingOnTheFloorOfADryTankStaysAtRest)
+namespace {
+
+/// The tutorial's cube (or its stack of three, the .threeCubes files) and spacing in a dry tank
+/// 0.55 x 0.5 x 0.6 m around it, the water a cup 0.1 m across beside it (a case needs fluid),
+/// run on one thread to 0.5 s.
+fs::path dryTank(const std::string& name, bool stack)
 {
-    // the tutorial's cube and spacing in a dry tank 0.55 x 0.5 x 0.3 m around it; the water a
-    // cup 0.1 m across beside it (a case needs fluid), 0.5 s
-    const fs::path c = test::copyTutorial("damBreakCubes", "damBreakCubes-dryTank");
+    const fs::path c = test::copyTutorial("damBreakCubes", name);
+    if (stack)
+    {
+        fs::rename(c / "system" / "createParticlesDict.threeCubes",
+                   c / "system" / "createParticlesDict");
+        fs::rename(c / "constant" / "motionProperties.threeCubes",
+                   c / "constant" / "motionProperties");
+    }
     const fs::path dict = c / "system" / "createParticlesDict";
     std::string text = test::readText(dict);
-    const std::size_t water = text.find("    water\n"), cube = text.find("    cube\n");
-    ASSERT_NE(water, std::string::npos);
-    ASSERT_NE(cube, std::string::npos);
-    text.replace(water, cube - water,
+    const auto replace = [&](const std::string& from, const std::string& to, std::size_t after) {
+        const std::size_t at = text.find(from, after);
+        EXPECT_NE(at, std::string::npos) << from;
+        if (at != std::string::npos) text.replace(at, from.size(), to);
+    };
+    const std::size_t water = text.find("    water\n");
+    const std::size_t waterEnd = text.find("\n    }\n", water);
+    EXPECT_NE(waterEnd, std::string::npos);
+    text.replace(water, waterEnd + 7 - water,
                  "    water { type fluidBox; min (2.3 0.1 0); max (2.4 0.2 0.05); "
                  "hydrostaticPressure yes; }\n"
                  "    cup { type tank; min (2.3 0.1 0); max (2.4 0.2 0.1); openTop yes; "
                  "wallLayers 1; dummyLayers 2; }\n");
+    replace("latticeOrigin   (-1 0 0);", "latticeOrigin   (1.5 0.1 0);", 0);
+    const std::size_t tank = text.find("    tank\n");
+    replace("min         (-1 0 0);", "min         (1.5 0.1 0);", tank);
+    replace("max         ($tankEnd 0.7 0.6);", "max         (2.05 0.6 0.6);", tank);
     std::ofstream(dict) << text;
-    test::setEntry(dict, "latticeOrigin", "(1.5 0.1 0)");
-    std::string tank = test::readText(dict);
-    const std::string from = "max         ($tankEnd 0.7 0.6);";
-    ASSERT_NE(tank.find(from), std::string::npos);
-    tank.replace(tank.find(from), from.size(), "max         (2.05 0.6 0.3);");
-    const std::string tankMin = "min         (-1 0 0);";
-    const std::size_t at = tank.find(tankMin, tank.find("    tank\n"));
-    ASSERT_NE(at, std::string::npos);
-    tank.replace(at, tankMin.size(), "min         (1.5 0.1 0);");
-    std::ofstream(dict) << tank;
     test::setEntry(c / "system" / "controlDict", "endTime", "0.5");
     test::setEntry(c / "system" / "controlDict", "writeInterval", "0.25");
-    ASSERT_EQ(test::runApplication(c, "createParticles"), 0)
+    EXPECT_EQ(test::runApplication(c, "createParticles"), 0)
         << test::readText(c / "log.createParticles");
     const auto run = test::serialRun(c);
-    ASSERT_EQ(run.status, 0) << run.output;
+    EXPECT_EQ(run.status, 0) << run.output;
+    return c;
+}
+
+} // namespace
+
+TEST(RegressionDamBreakCubes, aCubeRestingOnTheFloorOfADryTankStaysAtRest)
+{
+    const fs::path c = dryTank("damBreakCubes-dryTank", false);
+    ASSERT_FALSE(HasFailure());
     const auto states = bodyStates(c);
     ASSERT_EQ(states.count("cube"), 1u);
     const auto& s = states.at("cube");
     EXPECT_NEAR(s.back().t, 0.5, 1e-9);
-    scalar lowest = 1, sideways = 0;
+    scalar lowest = 1, highest = 0, sideways = 0;
     for (const BodyState& b : s)
     {
         lowest = std::min(lowest, b.centre.z());
+        highest = std::max(highest, b.centre.z());
         sideways = std::max(sideways, std::hypot(b.centre.x() - cubeX, b.centre.y() - 0.35));
     }
     const scalar L0 = 0.025;
     std::cout << "a cube at rest on the floor, 0.5 s: sank by at most " << (cubeZ - lowest) / L0
-              << " L0, moved sideways by at most " << sideways << " m, at the end z = "
-              << s.back().centre.z() << " m\n";
+              << " L0, rose by at most " << (highest - cubeZ) / L0 << " L0, moved sideways by at "
+              << "most " << sideways << " m, at the end z = " << s.back().centre.z() << " m\n";
     EXPECT_LT(cubeZ - lowest, 0.01 * L0);
-    EXPECT_GT(cubeZ - lowest, -0.01 * L0); // not lifted either
+    EXPECT_LT(highest - cubeZ, 0.01 * L0);
     EXPECT_LT(sideways, 1e-6);
+}
+
+TEST(RegressionDamBreakCubes, theStackOfThreeSettlesAndStaysAtRest)
+{
+    // the cubes start one L0 apart (createParticlesDict.threeCubes) and fall onto each other;
+    // by 0.3 s they rest, 0.41 L0 apart when written (the contact's overlap at their edges,
+    // README); asked: settled at 0.3-0.5 s (the speeds at the steps' ends below 0.02 m/s: the
+    // jitter of one step's gravity is g dt = 0.007-0.014 m/s), 0.25-0.5 L0 apart, upright above
+    // each other, the bottom one on the floor
+    const fs::path c = dryTank("damBreakCubes-dryStack", true);
+    ASSERT_FALSE(HasFailure());
+    const auto states = bodyStates(c);
+    const scalar L0 = 0.025;
+    scalar fastest = 0, sideways = 0;
+    std::map<std::string, scalar> centre;
+    for (const char* body : {"bottom", "middle", "top"})
+    {
+        ASSERT_EQ(states.count(body), 1u) << body;
+        const auto& s = states.at(body);
+        EXPECT_NEAR(s.back().t, 0.5, 1e-9);
+        for (const BodyState& b : s)
+        {
+            if (b.t >= 0.3) fastest = std::max(fastest, b.velocity.norm());
+            sideways = std::max(sideways, std::hypot(b.centre.x() - cubeX, b.centre.y() - 0.35));
+        }
+        centre[body] = s.back().centre.z();
+    }
+    const scalar lower = (centre["middle"] - centre["bottom"] - 0.15) / L0,
+                 upper = (centre["top"] - centre["middle"] - 0.15) / L0;
+    std::cout << "the stack at rest: centres at z = " << centre["bottom"] << ", "
+              << centre["middle"] << ", " << centre["top"] << " m; gaps " << lower << " and "
+              << upper << " L0; fastest at 0.3-0.5 s " << fastest << " m/s; sideways "
+              << sideways << " m\n";
+    EXPECT_LT(fastest, 0.02);
+    EXPECT_LT(sideways, 1e-6);
+    EXPECT_NEAR(centre["bottom"], cubeZ, 0.01 * L0);
+    for (const scalar gap : {lower, upper})
+    {
+        EXPECT_GT(gap, 0.25);
+        EXPECT_LT(gap, 0.5);
+    }
 }
 
 TEST(RegressionDamBreakCubes, theCoarseFloodMovesTheCubeDownstream)

@@ -144,7 +144,8 @@ for group, keys, title, filename in (
             if s is not None:
                 ax.plot(s[:, 0], s[:, 1 + component], color=colours[v], label=labels[v])
         ax.set_xlabel("t [s] (experiment: t - 0.245 s)")
-        ax.set_ylabel(f"{body} cube's centre {'xyz'[component]} [m]")
+        name = "the cube" if body == "cube" else f"the {body} cube"
+        ax.set_ylabel(f"{name}: centre {'xyz'[component]} [m]")
         ax.set_title(f"{title}: {key[1]}")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
