@@ -75,6 +75,7 @@ add_executable(testTutorials regression/TutorialTest.cpp regression/BadInputTest
                              regression/WavemakerTest.cpp regression/FloatingBodyTest.cpp
                              regression/FloatingCylinderTest.cpp
                              regression/FloatingBoxWavesTest.cpp
+                             regression/DamBreakCubesTest.cpp
                              regression/CaseRunner.cpp regression/main.cpp)
 # VTK: the parallel test reads the .pvtp pieces with VTK's reader
 target_link_libraries(testTutorials PRIVATE MPS GTest::gtest ${VTK_LIBRARIES})
@@ -106,6 +107,7 @@ mps_tutorial_test(regression.sloshing "RegressionSloshing.*" regression)
 mps_tutorial_test(regression.wavemaker "RegressionWavemaker.*" regression)
 mps_tutorial_test(regression.floatingCylinder "RegressionFloatingCylinder.*" regression)
 mps_tutorial_test(regression.floatingBoxWaves "RegressionFloatingBoxWaves.*" regression)
+mps_tutorial_test(regression.damBreakCubes "RegressionDamBreakCubes.*" regression)
 # ParaView loading the state, skipped where paraview or xvfb-run is absent, in an entry of its
 # own: the state-file tests beside it run everywhere
 mps_tutorial_test(regression.paraMPS
@@ -134,6 +136,7 @@ mps_tutorial_test(validation.sloshing "ValidationSloshing.*" validation)
 mps_tutorial_test(validation.wavemaker "ValidationWavemaker.*" validation)
 mps_tutorial_test(validation.floatingCylinder "ValidationFloatingCylinder.*" validation)
 mps_tutorial_test(validation.floatingBoxWaves "ValidationFloatingBoxWaves.*" validation)
+mps_tutorial_test(validation.damBreakCubes "ValidationDamBreakCubes.*" validation)
 # every preset on every 2-D tutorial to three times its end time (tens of minutes)
 foreach(tutorial hydrostatic damBreak damBreakWithObstacle)
     mps_tutorial_test(validation.longRun.${tutorial}
