@@ -4,8 +4,8 @@
 //   - the tutorial's cube (L0 = 0.025 m, 2.7 kg) resting on the floor of a dry tank stays at
 //     rest on it for 0.5 s: its centre sinks or rises less than 0.01 L0 and moves less than
 //     1e-6 m sideways (a cup of water beside the tank: a case needs fluid);
-//   - the stack of three in the same tank, started one L0 apart, settles by 0.3 s, the cubes
-//     0.25-0.5 L0 apart (0.41 when written), upright above each other;
+//   - the stack of three in the same tank, standing on each other from t = 0, stays at rest,
+//     touching within 0.01 L0, upright above each other;
 //   - the coarse flood (the tutorial at L0 = 0.05 m, to 1.5 s) leaves the cube where it is
 //     until the front reaches it, then moves it downstream (by 0.54 m at 1.5 s when written;
 //     asked: 0.3 to 1.5 m), upright and on the floor; no particle is lost.
@@ -224,13 +224,13 @@ TEST(RegressionDamBreakCubes, aCubeRestingOnTheFloorOfADryTankStaysAtRest)
     EXPECT_LT(sideways, 1e-6);
 }
 
-TEST(RegressionDamBreakCubes, theStackOfThreeSettlesAndStaysAtRest)
+TEST(RegressionDamBreakCubes, theStackOfThreeStaysAtRestInADryTank)
 {
-    // the cubes start one L0 apart (createParticlesDict.threeCubes) and fall onto each other;
-    // by 0.3 s they rest, 0.41 L0 apart when written (the contact's overlap at their edges,
-    // README); asked: settled at 0.3-0.5 s (the speeds at the steps' ends below 0.02 m/s: the
-    // jitter of one step's gravity is g dt = 0.007-0.014 m/s), 0.25-0.5 L0 apart, upright above
-    // each other, the bottom one on the floor
+    // the cubes stand on each other from t = 0 (createParticlesDict.threeCubes), as in the
+    // experiment; asked over 0.1-0.5 s (the contacts load in the first steps): at rest (the
+    // speeds at the steps' ends below 0.02 m/s: the jitter of one step's gravity is
+    // g dt = 0.007-0.014 m/s), touching (their centres 0.15 m
+    // apart within 0.01 L0), upright above each other, the bottom one on the floor
     const fs::path c = dryTank("damBreakCubes-dryStack", true);
     ASSERT_FALSE(HasFailure());
     const auto states = bodyStates(c);
@@ -244,7 +244,7 @@ TEST(RegressionDamBreakCubes, theStackOfThreeSettlesAndStaysAtRest)
         EXPECT_NEAR(s.back().t, 0.5, 1e-9);
         for (const BodyState& b : s)
         {
-            if (b.t >= 0.3) fastest = std::max(fastest, b.velocity.norm());
+            if (b.t >= 0.1) fastest = std::max(fastest, b.velocity.norm());
             sideways = std::max(sideways, std::hypot(b.centre.x() - cubeX, b.centre.y() - 0.35));
         }
         centre[body] = s.back().centre.z();
@@ -253,16 +253,12 @@ TEST(RegressionDamBreakCubes, theStackOfThreeSettlesAndStaysAtRest)
                  upper = (centre["top"] - centre["middle"] - 0.15) / L0;
     std::cout << "the stack at rest: centres at z = " << centre["bottom"] << ", "
               << centre["middle"] << ", " << centre["top"] << " m; gaps " << lower << " and "
-              << upper << " L0; fastest at 0.3-0.5 s " << fastest << " m/s; sideways "
-              << sideways << " m\n";
+              << upper << " L0; fastest at 0.1-0.5 s " << fastest << " m/s; sideways " << sideways
+              << " m\n";
     EXPECT_LT(fastest, 0.02);
     EXPECT_LT(sideways, 1e-6);
     EXPECT_NEAR(centre["bottom"], cubeZ, 0.01 * L0);
-    for (const scalar gap : {lower, upper})
-    {
-        EXPECT_GT(gap, 0.25);
-        EXPECT_LT(gap, 0.5);
-    }
+    for (const scalar gap : {lower, upper}) EXPECT_NEAR(gap, 0, 0.01);
 }
 
 TEST(RegressionDamBreakCubes, theCoarseFloodMovesTheCubeDownstream)
