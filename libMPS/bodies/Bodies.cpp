@@ -34,6 +34,14 @@ motion::RigidMotion motionOf(const motion::MotionFunction* f, scalar t)
 
 } // namespace
 
+Bodies::Pair Bodies::pair(int body, int other) const
+{
+    const FloatingBody& a = *bodies_[body];
+    if (other >= 0) return {a.contactLaw(), a.body().mass()};
+    const scalar ma = a.body().mass(), mb = bodies_[-1 - other]->body().mass();
+    return {between_.at({body, -1 - other}), ma * mb / (ma + mb)};
+}
+
 void Bodies::findCandidates(scalar t, scalar dt)
 {
     candidates_.clear();
@@ -114,16 +122,10 @@ std::vector<Bodies::Load> Bodies::fastLoads(scalar t, scalar h)
     for (const Touching& t : touching)
     {
         const Candidate& c = *t.candidate;
-        FloatingBody& a = *bodies_[c.body];
-        const bool twoBodies = c.other < 0;
-        const ContactLaw& law = twoBodies ? between_.at({c.body, -1 - c.other}) : a.contactLaw();
-        scalar mass = a.body().mass();
-        if (twoBodies)
-        {
-            const scalar mb = bodies_[-1 - c.other]->body().mass();
-            mass = mass * mb / (mass + mb);
-        }
-        const scalar share = mass / static_cast<scalar>(count[{c.body, c.other}]);
+        const FloatingBody& a = *bodies_[c.body];
+        const Pair p = pair(c.body, c.other);
+        const ContactLaw& law = p.law;
+        const scalar share = p.mass / static_cast<scalar>(count[{c.body, c.other}]);
         const scalar vn = t.velocity.dot(t.normal);
         const scalar damping = 2 * law.dampingRatio * std::sqrt(law.stiffness * share);
         const scalar Fn = std::max(scalar(0), law.stiffness * t.penetration - damping * vn);
@@ -133,7 +135,7 @@ std::vector<Bodies::Load> Bodies::fastLoads(scalar t, scalar h)
         if (speed > 0) F -= std::min(law.friction * Fn, share / (8 * h) * speed) / speed * vt;
         loads[c.body].force += F;
         loads[c.body].moment += (t.x - a.body().centreOfMass()).cross(F);
-        if (twoBodies)
+        if (c.other < 0)
         {
             Load& other = loads[-1 - c.other];
             other.force -= F;
@@ -158,17 +160,10 @@ void Bodies::advance(scalar t, scalar dt)
         fast = fast || restraints > 0;
         rate = std::max(rate, restraints);
     }
-    for (const auto& [pair, n] : mayTouch)
+    for (const auto& [objects, n] : mayTouch)
     {
-        const FloatingBody& a = *bodies_[pair.first];
-        scalar k = a.contactLaw().stiffness, mass = a.body().mass();
-        if (pair.second < 0)
-        {
-            const FloatingBody& b = *bodies_[-1 - pair.second];
-            k = between_.at({pair.first, -1 - pair.second}).stiffness;
-            mass = mass * b.body().mass() / (mass + b.body().mass());
-        }
-        rate = std::max(rate, std::sqrt(k * static_cast<scalar>(n) / mass));
+        const Pair p = pair(objects.first, objects.second);
+        rate = std::max(rate, std::sqrt(p.law.stiffness * static_cast<scalar>(n) / p.mass));
     }
     touching_ = 0;
     if (!fast)

@@ -51,6 +51,14 @@ private:
     void findCandidates(scalar t, scalar dt);
     /// The fast forces at time t on each body.
     std::vector<Load> fastLoads(scalar t, scalar h);
+    /// The contact law and the mass m* of body with other (an obstacle, or the body -1 - other:
+    /// the mean law, the reduced mass).
+    struct Pair
+    {
+        const ContactLaw& law;
+        scalar mass;
+    };
+    Pair pair(int body, int other) const;
 
     struct Obstacle
     {

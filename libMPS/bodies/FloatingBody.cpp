@@ -65,7 +65,8 @@ FloatingBody::FloatingBody(const io::Dictionary& coeffs, const word& name, const
                            const Vector& g)
     : name_(name), body_(makeBody(coeffs, x0, kernel)), restraints_(readRestraints(coeffs)),
       contact_(ContactLaw::read(coeffs, body_.mass(), g.norm(), kernel.L0())),
-      surface_(x0, kernel.L0(), kernel.dimension()), load_(std::make_unique<boundaries::WallLoadIntegrator>(kernel, rhoFluid, nu, g)), g_(g),
+      surface_(x0, kernel.L0(), kernel.dimension()),
+      load_(std::make_unique<boundaries::WallLoadIntegrator>(kernel, rhoFluid, nu, g)), g_(g),
       relaxation_(coeffs.getOrDefault<scalar>("accelerationRelaxation", 1.0)),
       report_(coeffs.getOrDefault<bool>("report", false))
 {
@@ -109,12 +110,15 @@ void FloatingBody::push(const boundaries::WallLoad& now, scalar dt)
     // one taken before (the first solve's is taken whole)
     const scalar r = started_ ? relaxation_ : 1.0;
     started_ = true;
-    lastLoad_.pressure = r * now.pressure + (1 - r) * lastLoad_.pressure;
-    lastLoad_.viscous = r * now.viscous + (1 - r) * lastLoad_.viscous;
-    lastLoad_.pressureMoment = r * now.pressureMoment + (1 - r) * lastLoad_.pressureMoment;
-    lastLoad_.viscousMoment = r * now.viscousMoment + (1 - r) * lastLoad_.viscousMoment;
+    const auto relax = [r](const Vector& taken, const Vector& before) {
+        return Vector(r * taken + (1 - r) * before);
+    };
+    lastLoad_.pressure = relax(now.pressure, lastLoad_.pressure);
+    lastLoad_.viscous = relax(now.viscous, lastLoad_.viscous);
+    lastLoad_.pressureMoment = relax(now.pressureMoment, lastLoad_.pressureMoment);
+    lastLoad_.viscousMoment = relax(now.viscousMoment, lastLoad_.viscousMoment);
     // kick(F, tau, h) gives h/2 of the load: with h = dt_{n-1} + dt_n, the two half kicks at once
-    body_.kick(lastLoad_.force() + body_.mass() * g_, lastLoad_.moment(), lastDeltaT_ + dt);
+    body_.kick(slowForce(), slowMoment(), lastDeltaT_ + dt);
     lastDeltaT_ = dt;
 }
 

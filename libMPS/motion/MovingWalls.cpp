@@ -129,18 +129,24 @@ std::vector<int> movingPartOfId(const io::Case& caseDir)
         for (int k = 0; k < 3; ++k)
             if (r.ids.count[k] > 0) maxId = std::max(maxId, r.ids.first[k] + r.ids.count[k] - 1);
     std::vector<int> part(static_cast<std::size_t>(maxId + 1), -1);
-    int p = 0;
+    std::vector<word> names;
     for (const std::string& name : dict.keys())
     {
         if (!dict.isDict(name)) continue;
-        for (const auto& ids : partRegions(dict.subDict(name), regions))
-            for (const ParticleType type : {ParticleType::wall, ParticleType::dummy})
-            {
-                const int k = type == ParticleType::wall ? 0 : 1;
+        const io::Dictionary& entry = dict.subDict(name);
+        const int p = static_cast<int>(names.size());
+        names.push_back(name);
+        for (const auto& ids : partRegions(entry, regions))
+            for (const int k : {0, 1}) // the wall and the dummy particles
                 for (label id = ids.first[k]; id < ids.first[k] + ids.count[k]; ++id)
-                    if (part[id] < 0) part[id] = p;
-            }
-        ++p;
+                {
+                    if (part[id] >= 0 && part[id] != p)
+                        entry.fatal("particle " + std::to_string(id) + " is in moving parts " +
+                                        names[part[id]] + " and " + name +
+                                        ": a region moves with one part only",
+                                    entry.entry("regions").line);
+                    part[id] = p;
+                }
     }
     return part;
 }
@@ -157,7 +163,6 @@ MovingWalls::MovingWalls(const io::Case& caseDir, const ParticleSet& particles,
                                       "sixDoFRigidBodyMotionCoeffs"};
     for (const auto& name : motionFunctions().names()) keywords.push_back(name + "Coeffs");
 
-    std::vector<std::vector<generation::ParticleIds>> idsOfPart;
     for (const std::string& name : dict.keys())
     {
         if (!dict.isDict(name))
@@ -166,7 +171,7 @@ MovingWalls::MovingWalls(const io::Case& caseDir, const ParticleSet& particles,
                        dict.entry(name).line);
         const io::Dictionary& part = dict.subDict(name);
         part.checkKeywords(keywords);
-        idsOfPart.push_back(partRegions(part, regions));
+        (void)partRegions(part, regions); // known regions, no fluid: checked here, by name
         Part p{name, nullptr, nullptr, 0};
         if (part.found("sixDoFRigidBodyMotionCoeffs"))
         {
@@ -192,34 +197,31 @@ MovingWalls::MovingWalls(const io::Case& caseDir, const ParticleSet& particles,
                          "positions at t = 0, and the 0 directory is missing (createParticles "
                          "writes it)");
     const ParticleSet initial = io::readTimeDirectory(caseDir.root(), "0");
-    label maxId = 0;
+    partOfId_ = movingPartOfId(caseDir);
+    label maxId = static_cast<label>(partOfId_.size()) - 1;
     for (const label id : initial.id) maxId = std::max(maxId, id);
     for (const label id : particles.id) maxId = std::max(maxId, id);
-    partOfId_.assign(maxId + 1, -1);
+    partOfId_.resize(maxId + 1, -1);
     referenceOfId_.assign(maxId + 1, -1);
+    // each part's particles at t = 0, and the walls that do not move
+    std::vector<vectorField> x0(parts_.size());
+    vectorField fixed;
     for (std::size_t i = 0; i < initial.size(); ++i)
     {
+        if (initial.isFluid(i)) continue;
         const label id = initial.id[i];
-        for (std::size_t p = 0; p < parts_.size(); ++p)
-            for (const auto& ids : idsOfPart[p])
-            {
-                if (!ids.contains(initial.type[i], id)) continue;
-                if (partOfId_[id] >= 0 && partOfId_[id] != static_cast<int>(p))
-                    dict.subDict(parts_[p].name)
-                        .fatal("particle " + std::to_string(id) + " is in moving parts " +
-                                   parts_[partOfId_[id]].name + " and " + parts_[p].name +
-                                   ": a region moves with one part only",
-                               dict.subDict(parts_[p].name).entry("regions").line);
-                if (partOfId_[id] < 0)
-                {
-                    partOfId_[id] = static_cast<int>(p);
-                    referenceOfId_[id] = static_cast<int>(reference_.size());
-                    reference_.push_back(initial.position[i]);
-                    ++parts_[p].particles;
-                    parts_[p].min = parts_[p].min.cwiseMin(initial.position[i]);
-                    parts_[p].max = parts_[p].max.cwiseMax(initial.position[i]);
-                }
-            }
+        const int p = partOf(id);
+        if (p < 0)
+        {
+            fixed.push_back(initial.position[i]);
+            continue;
+        }
+        referenceOfId_[id] = static_cast<int>(reference_.size());
+        reference_.push_back(initial.position[i]);
+        x0[p].push_back(initial.position[i]);
+        ++parts_[p].particles;
+        parts_[p].min = parts_[p].min.cwiseMin(initial.position[i]);
+        parts_[p].max = parts_[p].max.cwiseMax(initial.position[i]);
     }
     motions_.resize(parts_.size());
     std::cout << "Moving walls (" << file << ")" << std::endl;
@@ -232,12 +234,8 @@ MovingWalls::MovingWalls(const io::Case& caseDir, const ParticleSet& particles,
                                        : word("floating (sixDoFRigidBodyMotion)"))
                   << std::endl;
         if (parts_[p].motion) continue;
-        vectorField x0;
-        for (std::size_t i = 0; i < initial.size(); ++i)
-            if (partOf(initial.id[i]) == static_cast<int>(p))
-                x0.push_back(initial.position[i]);
         parts_[p].body = std::make_unique<bodies::FloatingBody>(
-            part.subDict("sixDoFRigidBodyMotionCoeffs"), parts_[p].name, x0, bodies->kernel,
+            part.subDict("sixDoFRigidBodyMotionCoeffs"), parts_[p].name, x0[p], bodies->kernel,
             bodies->rho, bodies->nu, bodies->g);
     }
     if (!hasBodies()) return;
@@ -247,14 +245,6 @@ MovingWalls::MovingWalls(const io::Case& caseDir, const ParticleSet& particles,
     bodies_ = bodies::Bodies(L0);
     for (Part& part : parts_)
         if (part.body) bodies_.add(*part.body);
-    std::vector<vectorField> x0(parts_.size());
-    vectorField fixed;
-    for (std::size_t i = 0; i < initial.size(); ++i)
-    {
-        if (initial.isFluid(i)) continue;
-        const int p = partOf(initial.id[i]);
-        (p < 0 ? fixed : x0[p]).push_back(initial.position[i]);
-    }
     bodies_.addObstacle(bodies::ContactSurface(fixed, L0, dimension), nullptr);
     for (std::size_t p = 0; p < parts_.size(); ++p)
         if (parts_[p].motion)
