@@ -148,7 +148,7 @@ void runDamBreak(benchmark::State& state, scalar L0, const std::string& solver,
         for (int k = 0; k < steps; ++k)
         {
             mps.step(dt, ++timeIndex);
-            iterations += mps.lastSolve().iterations;
+            if (const auto* solve = mps.lastSolve()) iterations += solve->iterations;
         }
         wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         state.SetIterationTime(wall);
@@ -162,10 +162,10 @@ void runDamBreak(benchmark::State& state, scalar L0, const std::string& solver,
     state.counters["PPEiter/step"] = static_cast<double>(iterations) / steps;
     for (const auto& [phase, seconds] : mps.timer().phases())
         state.counters["ms " + phase] = 1e3 * (seconds - before.seconds(phase)) / steps;
-    if (const auto* cholmod = dynamic_cast<const pressure::CholmodSolver*>(&mps.linearSolver()))
+    if (const auto* cholmod = dynamic_cast<const pressure::CholmodSolver*>(mps.linearSolver()))
         state.counters["symbolicReuse"] =
             static_cast<double>(cholmod->symbolicReuses()) / static_cast<double>(cholmod->solves());
-    if (const auto* amg = dynamic_cast<const pressure::BoomerAMGSolver*>(&mps.linearSolver()))
+    if (const auto* amg = dynamic_cast<const pressure::BoomerAMGSolver*>(mps.linearSolver()))
     {
         state.counters["AMG setups/solve"] =
             static_cast<double>(amg->setups()) / static_cast<double>(amg->solves());

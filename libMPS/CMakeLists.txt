@@ -59,7 +59,6 @@ add_library(MPS SHARED
     pressure/NumberDensitySource.cpp
     pressure/PressureEquation.cpp
     pressure/PressureSource.cpp
-    pressure/WeaklyCompressibleJandaghianShakibaeinia2020.cpp
     parallel/Communicator.cpp
     parallel/Decomposition.cpp
     parallel/LaunchedRanks.cpp
@@ -69,10 +68,13 @@ add_library(MPS SHARED
     parallel/ParticleExchange.cpp
     parallel/SimpleDecomposition.cpp
     solver/Domain.cpp
+    solver/FlowState.cpp
     solver/PhaseTimer.cpp
     solver/PhysicalProperties.cpp
     solver/PositionUpdate.cpp
     solver/PressureScheme.cpp
+    solver/SemiImplicitScheme.cpp
+    solver/WeaklyCompressibleJandaghianShakibaeinia2020.cpp
     solver/SetDeltaT.cpp
     solver/CourantWarning.cpp
     solver/Solver.cpp

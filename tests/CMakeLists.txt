@@ -40,7 +40,7 @@ mps_unit_test(testBoundaries unit/boundaries/WallRepulsionTest.cpp)
 mps_unit_test(testSelection unit/io/SelectionTableTest.cpp)
 mps_unit_test(testWallPressure unit/boundaries/WallPressureTest.cpp)
 mps_unit_test(testPressureSensor unit/functionObjects/PressureSensorTest.cpp)
-mps_unit_test(testWeaklyCompressible unit/pressure/WeaklyCompressibleTest.cpp)
+mps_unit_test(testWeaklyCompressible unit/solver/WeaklyCompressibleTest.cpp)
 mps_unit_test(testDecomposition unit/parallel/DecompositionTest.cpp)
 mps_unit_test(testLaunchedRanks unit/parallel/LaunchedRanksTest.cpp)
 

@@ -31,6 +31,8 @@ void writeTimeDirectory(const fs::path& root, const std::string& name,
     writeField(tmp / "U", name, particles.velocity, format, 17);
     writeField(tmp / "p", name, particles.pressure, format, 17);
     writeField(tmp / "n", name, particles.numberDensity, format, precision);
+    // the weakly compressible scheme's state (its pressure is clamped: not a restart's source)
+    if (particles.hasDensity()) writeField(tmp / "rho", name, particles.density, format, 17);
     writeField(tmp / "freeSurface", name, surface, format, precision);
     writeField(tmp / "type", name, type, format, precision);
     writeField(tmp / "id", name, particles.id, format, precision);
@@ -111,6 +113,11 @@ ParticleSet readTimeDirectory(const fs::path& root, const std::string& name)
     {
         particles.numberDensity = readScalarField(dir / "n");
         checkSize(particles.numberDensity.size(), "n");
+    }
+    if (fs::exists(dir / "rho"))
+    {
+        particles.density = readScalarField(dir / "rho");
+        checkSize(particles.density.size(), "rho");
     }
     if (fs::exists(dir / "freeSurface"))
     {

@@ -29,19 +29,22 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// The active particles as vertices with the point arrays p, U, n, type, id, freeSurface, and
-/// movingPart when partOfId is given.
+/// The active particles as vertices with the point arrays p, U, n, type, id, freeSurface,
+/// rho when the particles carry a density (the weakly compressible scheme) and movingPart when
+/// partOfId is given.
 vtkSmartPointer<vtkPolyData> polyData(const ParticleSet& particles, const std::vector<int>& partOfId)
 {
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();
     vtkNew<vtkCellArray> vertices;
-    vtkNew<vtkDoubleArray> pressure, velocity, numberDensity;
+    vtkNew<vtkDoubleArray> pressure, velocity, numberDensity, density;
+    const bool withDensity = particles.hasDensity();
     vtkNew<vtkIntArray> type, id, surface;
     pressure->SetName("p");
     velocity->SetName("U");
     velocity->SetNumberOfComponents(3);
     numberDensity->SetName("n");
+    density->SetName("rho");
     type->SetName("type");
     id->SetName("id");
     surface->SetName("freeSurface");
@@ -59,6 +62,7 @@ vtkSmartPointer<vtkPolyData> polyData(const ParticleSet& particles, const std::v
         pressure->InsertNextValue(particles.pressure[i]);
         velocity->InsertNextTuple(particles.velocity[i].data());
         numberDensity->InsertNextValue(particles.numberDensity[i]);
+        if (withDensity) density->InsertNextValue(particles.density[i]);
         type->InsertNextValue(static_cast<int>(particles.type[i]));
         id->InsertNextValue(static_cast<int>(particles.id[i]));
         surface->InsertNextValue(particles.freeSurface[i]);
@@ -75,6 +79,7 @@ vtkSmartPointer<vtkPolyData> polyData(const ParticleSet& particles, const std::v
     for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{
              pressure, velocity, numberDensity, type, id, surface})
         data->GetPointData()->AddArray(a);
+    if (withDensity) data->GetPointData()->AddArray(density);
     if (!partOfId.empty()) data->GetPointData()->AddArray(part);
     return data;
 }

@@ -30,6 +30,7 @@ ParticleSet ParallelRun::owned(const ParticleSet& all) const
         mine.velocity[k] = all.velocity[i];
         mine.pressure[k] = all.pressure[i];
         mine.numberDensity[k] = all.numberDensity[i];
+        mine.density[k] = all.density[i];
         mine.freeSurface[k] = all.freeSurface[i];
     }
     return mine;

@@ -13,6 +13,7 @@ struct ParticleRecord
     double velocity[3];
     double pressure;
     double numberDensity;
+    double density;
     label id;
     std::int8_t type;
     std::uint8_t freeSurface;
@@ -30,6 +31,7 @@ void packParticle(const ParticleSet& p, std::size_t i, std::vector<char>& bytes)
     }
     record.pressure = p.pressure[i];
     record.numberDensity = p.numberDensity[i];
+    record.density = p.density[i];
     record.id = p.id[i];
     record.type = static_cast<std::int8_t>(p.type[i]);
     record.freeSurface = p.freeSurface[i];
@@ -50,6 +52,7 @@ void unpackParticles(const std::vector<std::vector<char>>& received, ParticleSet
             p.velocity.emplace_back(record.velocity[0], record.velocity[1], record.velocity[2]);
             p.pressure.push_back(record.pressure);
             p.numberDensity.push_back(record.numberDensity);
+            p.density.push_back(record.density);
             p.freeSurface.push_back(record.freeSurface);
             p.type.push_back(static_cast<ParticleType>(record.type));
             p.id.push_back(record.id);

@@ -1,6 +1,6 @@
 #pragma once
 // A particle as the ranks of a parallel run send it: every field of ParticleSet (position,
-// velocity, pressure, number density, surface flag, type, id) as one fixed-size record.
+// velocity, pressure, number density, density, surface flag, type, id) as one fixed-size record.
 
 #include "particles/ParticleSet.hpp"
 

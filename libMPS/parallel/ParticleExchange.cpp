@@ -20,6 +20,7 @@ void compact(ParticleSet& p, const std::vector<std::uint8_t>& keep)
         p.velocity[next] = p.velocity[i];
         p.pressure[next] = p.pressure[i];
         p.numberDensity[next] = p.numberDensity[i];
+        p.density[next] = p.density[i];
         p.freeSurface[next] = p.freeSurface[i];
         p.type[next] = p.type[i];
         p.id[next] = p.id[i];

@@ -8,7 +8,7 @@
 //   updateHalo  refreshes one field of the ghosts from their owners, along the same lists,
 //               after the owners computed it (number density, surface flags, pressure).
 // A particle is sent as all of ParticleSet (position, velocity, pressure, number density,
-// surface flag, type, id). Inactive particles (left the domain) neither migrate nor appear in
+// density, surface flag, type, id). Inactive particles (left the domain) neither migrate nor appear in
 // halos: they take part in nothing. Order is deterministic: particles kept stay in their order,
 // arrivals are appended by source rank and, within one, in the sender's order.
 

@@ -22,6 +22,7 @@ void ParticleSet::resize(std::size_t n)
     velocity.resize(n, Vector::Zero());
     pressure.resize(n, 0.0);
     numberDensity.resize(n, 0.0);
+    density.resize(n, 0.0);
     freeSurface.resize(n, 0);
     type.resize(n, ParticleType::fluid);
     id.resize(n, 0);
@@ -33,6 +34,7 @@ void ParticleSet::add(const Vector& r, ParticleType t, label particleId)
     velocity.push_back(Vector::Zero());
     pressure.push_back(0.0);
     numberDensity.push_back(0.0);
+    density.push_back(0.0);
     freeSurface.push_back(0);
     type.push_back(t);
     id.push_back(particleId);
@@ -41,6 +43,11 @@ void ParticleSet::add(const Vector& r, ParticleType t, label particleId)
 label ParticleSet::count(ParticleType t) const
 {
     return static_cast<label>(std::count(type.begin(), type.end(), t));
+}
+
+bool ParticleSet::hasDensity() const
+{
+    return std::any_of(density.begin(), density.end(), [](scalar rho) { return rho != 0; });
 }
 
 namespace {
@@ -61,6 +68,7 @@ void ParticleSet::permute(const std::vector<int>& order, ParticleSet& scratch)
     gather(velocity, order, scratch.velocity);
     gather(pressure, order, scratch.pressure);
     gather(numberDensity, order, scratch.numberDensity);
+    gather(density, order, scratch.density);
     gather(freeSurface, order, scratch.freeSurface);
     gather(type, order, scratch.type);
     gather(id, order, scratch.id);

@@ -29,6 +29,7 @@ struct ParticleSet
     vectorField velocity;          ///< v [m/s]
     scalarField pressure;          ///< p [Pa]
     scalarField numberDensity;     ///< n, eq. (8)
+    scalarField density;           ///< rho [kg/m^3] of the weakly compressible scheme (0: not used)
     std::vector<std::uint8_t> freeSurface; ///< 1 where the particle is on the free surface
     std::vector<ParticleType> type;
     labelField id;                 ///< permanent identity, kept through reordering and restart
@@ -38,6 +39,8 @@ struct ParticleSet
     /// Append one particle at rest with zero pressure.
     void add(const Vector& r, ParticleType t, label particleId);
     label count(ParticleType t) const;
+    /// Whether any particle carries a density (the weakly compressible scheme's state).
+    bool hasDensity() const;
 
     /// Reorder: particle k becomes the old particle order[k]. scratch holds the old arrays
     /// afterwards (kept by the caller so that reordering does not allocate).

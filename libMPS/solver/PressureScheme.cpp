@@ -1,6 +1,6 @@
 #include "solver/PressureScheme.hpp"
 
-#include <ostream>
+#include <iostream>
 
 namespace mps::solver {
 
@@ -10,29 +10,23 @@ PressureSchemeTable& pressureSchemes()
     return table;
 }
 
-namespace {
-const bool added = pressureSchemes().add<SemiImplicitScheme>("semiImplicit");
-}
-
-std::unique_ptr<PressureScheme> selectPressureScheme(const io::Dictionary& dict,
-                                                     SchemeContext& context)
+std::unique_ptr<PressureScheme> selectPressureScheme(const io::Dictionary& solution,
+                                                     FlowState& flow)
 {
+    const io::Dictionary dict = solution.subDictOrEmpty("pressureScheme");
     pressureSchemes().checkKeywords(dict, {"model"});
-    return pressureSchemes().select(dict, "model", io::Default{"semiImplicit"}, context);
+    return pressureSchemes().select(dict, "model", io::Default{"semiImplicit"}, solution, flow);
 }
 
-SemiImplicitScheme::SemiImplicitScheme(const io::Dictionary& dict, SchemeContext& context)
-    : context_(context)
+void reportUnused(const word& scheme, const io::Dictionary& dict,
+                  const std::vector<std::string>& keywords)
 {
-    io::coeffsDict(dict, "semiImplicit").checkKeywords({});
-}
-
-void SemiImplicitScheme::report(std::ostream& os) const
-{
-    const auto& perf = context_.lastSolve;
-    os << perf.solverName << ":  Solving for p, Initial residual = " << perf.initialResidual
-       << ", Final residual = " << perf.finalResidual << ", No Iterations " << perf.iterations
-       << "\n";
+    std::string unused;
+    for (const auto& keyword : keywords)
+        if (dict.found(keyword)) unused += (unused.empty() ? "" : ", ") + keyword;
+    if (!unused.empty())
+        std::cout << "    not used by pressureScheme " << scheme << ": " << unused << " ("
+                  << dict.name() << ")" << std::endl;
 }
 
 } // namespace mps::solver

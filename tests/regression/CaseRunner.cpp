@@ -66,7 +66,8 @@ std::size_t particlesDiffering(const ParticleSet& a, const ParticleSet& b)
     std::size_t differing = 0;
     for (std::size_t i = 0; i < a.size(); ++i)
         differing += a.position[i] != b.position[i] || a.velocity[i] != b.velocity[i] ||
-                     a.pressure[i] != b.pressure[i] || a.id[i] != b.id[i];
+                     a.pressure[i] != b.pressure[i] || a.density[i] != b.density[i] ||
+                     a.id[i] != b.id[i];
     return differing;
 }
 

@@ -77,6 +77,7 @@ struct Difference
     scalar velocity = 0;      ///< max |v_a - v_b| [m/s]
     scalar pressure = 0;      ///< max |p_a - p_b| [Pa]
     scalar pressureScale = 0; ///< max |p_a| [Pa]
+    scalar density = 0;       ///< max |rho_a - rho_b| [kg/m^3] (the weakly compressible scheme)
 };
 
 Difference compare(const ParticleSet& a, const ParticleSet& b)
@@ -99,6 +100,7 @@ Difference compare(const ParticleSet& a, const ParticleSet& b)
         d.velocity = std::max(d.velocity, (a.velocity[i] - b.velocity[j]).norm());
         d.pressure = std::max(d.pressure, std::abs(a.pressure[i] - b.pressure[j]));
         d.pressureScale = std::max(d.pressureScale, std::abs(a.pressure[i]));
+        d.density = std::max(d.density, std::abs(a.density[i] - b.density[j]));
     }
     return d;
 }
@@ -335,6 +337,8 @@ void expectAgreeAtEveryWrite(const fs::path& reference, const fs::path& other, s
         EXPECT_LE(d.pressure, pressureTolerance * d.pressureScale)
             << "t = " << times[k].name << ": max |p| " << d.pressureScale;
         EXPECT_LE(d.position, positionTolerance * L0) << "t = " << times[k].name;
+        EXPECT_EQ(a.hasDensity(), b.hasDensity()) << "t = " << times[k].name;
+        EXPECT_LE(d.density, tolerance * 1000) << "t = " << times[k].name;
         std::cout << "t = " << times[k].name << ": max |dp| " << d.pressure << " Pa of "
                   << d.pressureScale << ", max |dr| " << d.position << " m, max |dv| " << d.velocity
                   << " m/s\n";
@@ -424,6 +428,23 @@ TEST(RegressionParallel, damBreakOnOneAndTwoRanksAgree)
     addAcrossTheCut(serial / "system" / "controlDict");
     addAcrossTheCut(parallel / "system" / "controlDict");
     expectOneAndTwoRanksAgree(serial, parallel, 0.02);
+}
+
+TEST(RegressionParallel, weaklyCompressibleDamBreakOnOneAndTwoRanksAgree)
+{
+    if (!haveMpirun()) GTEST_SKIP() << "no mpirun";
+    // the coarse Zhou case with the explicit scheme (5 substeps a step, the halo refreshed in
+    // each): 100 steps to 0.05 s
+    fs::path cases[2];
+    for (int k = 0; k < 2; ++k)
+    {
+        cases[k] = coarseDamBreak(k == 0 ? "parallel-wc-1" : "parallel-wc-2", "0.05", "0.01");
+        fs::copy_file(cases[k] / "system" / "mpsSolution.weaklyCompressible",
+                      cases[k] / "system" / "mpsSolution", fs::copy_options::overwrite_existing);
+        addAcrossTheCut(cases[k] / "system" / "controlDict");
+    }
+    expectOneAndTwoRanksAgree(cases[0], cases[1], 0.02);
+    EXPECT_TRUE(io::readTimeDirectory(cases[1], "0.05").hasDensity());
 }
 
 TEST(RegressionParallel, damBreak3DOnOneAndTwoRanksAgree)

@@ -223,6 +223,27 @@ TEST(RegressionRestart, boomerAMGDamBreakRestartsBitForBit)
               std::string::npos);
 }
 
+// The weakly compressible scheme through the coarse Zhou dam break: its density is state (rho
+// in each time directory), not rebuilt from the clamped pressure, so the restarted run goes on
+// bit for bit
+TEST(RegressionRestart, weaklyCompressibleDamBreakRestartsBitForBit)
+{
+    auto prepare = [](const std::string& name) {
+        const fs::path caseDir = test::copyTutorial("damBreak", name);
+        test::setEntry(caseDir / "constant" / "particleProperties", "L0", "0.02");
+        test::setEntry(caseDir / "system" / "controlDict", "writeInterval", "0.05");
+        fs::copy_file(caseDir / "system" / "mpsSolution.weaklyCompressible",
+                      caseDir / "system" / "mpsSolution", fs::copy_options::overwrite_existing);
+        return caseDir;
+    };
+    const fs::path straight = prepare("restart-wc-straight");
+    const fs::path restarted = prepare("restart-wc-restarted");
+    test::expectRestartReproduces(straight, restarted, "0.05", "0.1");
+    EXPECT_TRUE(fs::exists(restarted / "0.05" / "rho"));
+    EXPECT_NE(test::readText(restarted / "log.mpsFoam").find("density from the start time's rho"),
+              std::string::npos);
+}
+
 namespace {
 
 /// The .vtp file, read back by VTK's reader, holds the time directory's active particles, each

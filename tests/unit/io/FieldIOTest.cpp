@@ -69,6 +69,22 @@ TEST_P(FieldRoundTrip, timeDirectoryKeepsEveryFieldExactly)
     EXPECT_EQ(state.index, 1000);
     EXPECT_EQ(state.deltaT, 5e-4);
     EXPECT_FALSE(fs::exists(root / ".0.5.writing"));
+    // no density (the semi-implicit scheme's particles): no rho file
+    EXPECT_FALSE(fs::exists(root / "0.5" / "rho"));
+    EXPECT_FALSE(q.hasDensity());
+}
+
+// The weakly compressible scheme's density is written as rho and read back to the last bit.
+TEST_P(FieldRoundTrip, theDensityIsWrittenAsRhoAndReadBackExactly)
+{
+    const auto root = scratch(GetParam() == io::WriteFormat::ascii ? "asciiRho" : "binaryRho");
+    ParticleSet p = sampleParticles();
+    p.density = {1000.0 + 1.0 / 3.0, 999.87654321987654, 1000};
+    io::writeTimeDirectory(root, "0.5", p, {0.5, 1000, 5e-4}, GetParam(), 8);
+    ASSERT_TRUE(fs::exists(root / "0.5" / "rho"));
+    const ParticleSet q = io::readTimeDirectory(root, "0.5");
+    ASSERT_EQ(q.density.size(), p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) EXPECT_EQ(q.density[i], p.density[i]);
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, FieldRoundTrip,

@@ -125,7 +125,7 @@ TEST(Solver, oneStepOfAColumnAtRestPushesAgainstGravityAndKeepsItsSymmetry)
     s.step(dt, 1);
     const ParticleSet& p = s.particles();
     ASSERT_EQ(p.count(ParticleType::fluid), 100);
-    EXPECT_LT(s.lastSolve().finalResidual, 1e-12);
+    EXPECT_LT(s.lastSolve()->finalResidual, 1e-12);
 
     // the pressure rises with depth, so the fluid below the first rows falls slower than
     // freely; the surface particles keep p = 0; walls stay put
@@ -204,7 +204,7 @@ TEST(Solver3D, oneStepOfAColumnAtRestPushesAgainstGravityAndKeepsItsSymmetry)
     const ParticleSet& p = s.particles();
     const int n = 6;
     ASSERT_EQ(p.count(ParticleType::fluid), n * n * n);
-    EXPECT_LT(s.lastSolve().finalResidual, 1e-12);
+    EXPECT_LT(s.lastSolve()->finalResidual, 1e-12);
     // the particle of each lattice site (i, j, k), from the initial positions
     std::map<std::array<long, 3>, std::size_t> site;
     for (std::size_t i = 0; i < p.size(); ++i)

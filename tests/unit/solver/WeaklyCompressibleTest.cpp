@@ -1,15 +1,16 @@
 // The weakly compressible scheme (Jandaghian & Shakibaeinia 2020): the Tait equation of state,
 // the density diffusion (zero for a uniform and for the hydrostatic density, conservative
-// otherwise), a water column at rest that stays at rest at rho g h, the substep count, and the
-// messages of bad input; in 3-D the density diffusion, the initial state's equation of state
-// and the pressure gradient of one substep of a column at rest against hand sums.
+// otherwise), a water column at rest that stays at rest at rho g h, the substep count, the
+// messages of bad input and the semi-implicit entries it does not read; in 3-D the density
+// diffusion, the initial state's equation of state and the pressure gradient of one substep of
+// a column at rest against hand sums.
 
 #include "generation/ParticleGenerator.hpp"
 #include "kernel/KoshizukaOkaWeight.hpp"
 #include "neighbours/CellList.hpp"
 #include "operators/DensityDiffusionMolteniColagrossi2009.hpp"
 #include "operators/LaplacianModel.hpp"
-#include "pressure/WeaklyCompressibleJandaghianShakibaeinia2020.hpp"
+#include "solver/WeaklyCompressibleJandaghianShakibaeinia2020.hpp"
 #include "solver/Solver.hpp"
 
 #include <gtest/gtest.h>
@@ -21,7 +22,7 @@
 
 using namespace mps;
 namespace fs = std::filesystem;
-using WC = pressure::WeaklyCompressibleJandaghianShakibaeinia2020;
+using WC = solver::WeaklyCompressibleJandaghianShakibaeinia2020;
 
 namespace {
 
@@ -432,4 +433,49 @@ TEST(WeaklyCompressible, aMissingSoundSpeedIsAnErrorAndAnUnknownKeywordAWarning)
                            "clampNegative"),
               std::string::npos)
         << warning;
+}
+
+// What only the semi-implicit scheme reads is not required here, and what is present of it is
+// named once in the log; the semi-implicit scheme still requires pressure { }.
+TEST(WeaklyCompressible, readsNoPressureEquationAndNamesTheUnusedEntries)
+{
+    testing::internal::CaptureStdout();
+    {
+        solver::Solver s(makeCase("noPressure", 0.02,
+                                  "pressureScheme { model weaklyCompressible; "
+                                  "weaklyCompressibleCoeffs { soundSpeed 20; } }\n"
+                                  "freeSurface { model numberDensity; }\n"),
+                         column(0.02, 0.1, 0.1));
+    }
+    const std::string withoutPressure = testing::internal::GetCapturedStdout();
+    EXPECT_EQ(withoutPressure.find("not used by pressureScheme"), std::string::npos)
+        << withoutPressure;
+    EXPECT_EQ(withoutPressure.find("Selecting pressure solver"), std::string::npos);
+
+    testing::internal::CaptureStdout();
+    {
+        solver::Solver s(makeCase("unused", 0.02,
+                                  wcSolution + "collision { model none; }\n"),
+                         column(0.02, 0.1, 0.1));
+        s.step(1e-3, 1);
+    }
+    const std::string log = testing::internal::GetCapturedStdout();
+    const std::string line = "    not used by pressureScheme weaklyCompressible: pressure, "
+                             "collision (system/mpsSolution)\n";
+    const auto at = log.find(line);
+    EXPECT_NE(at, std::string::npos) << log;
+    EXPECT_EQ(log.find(line, at + 1), std::string::npos) << "named more than once:\n" << log;
+
+    try
+    {
+        solver::Solver s(makeCase("semiImplicitNeedsPressure", 0.02,
+                                  "freeSurface { model numberDensity; }\n"),
+                         column(0.02, 0.1, 0.1));
+        FAIL() << "no error for the semi-implicit scheme without pressure { }";
+    }
+    catch (const FatalIOError& e)
+    {
+        EXPECT_EQ(e.message(), "keyword pressure is undefined in dictionary "
+                               "\"system/mpsSolution\"");
+    }
 }

@@ -23,26 +23,34 @@
 // shifting model, every substep. No PPE, no free-surface
 // boundary condition (at the surface rho stays near rho0, so p near 0): the freeSurface detector
 // only flags particles for the shifting model, the wall-pressure model (Adami2012 skips flagged
-// sources) and the output.
+// sources) and the output. Not read: system/mpsSolution's pressure, collision and wallRepulsion,
+// system/mpsSchemes' gradient and positionUpdate (named once in the log when present).
 // weaklyCompressibleCoeffs { soundSpeed c0 [m/s]; gamma 7; densityDiffusion 0.1; courant 0.2;
 // clampNegative yes; artificialViscosity 0; wallParticles continuity; }: artificialViscosity is
 // Monaghan's alpha as a Laplacian viscosity nu = alpha c0 re / (2 (d + 2)); wallParticles
 // extrapolated gives the wall particles the fluid pressure extrapolated as the dummies' (Adami
 // et al. 2012, eq. 27) instead of their own density's. docs/method.md has the choices and
 // their measured results.
+// The density is the particles' field rho (ParticleSet::density): written with each time and
+// read back on a restart, so that a restarted run continues bit for bit; a start time without
+// it (createParticles) takes it from the pressure. In a parallel run each substep refreshes
+// the ghosts of the halo built at the start of the step (velocity after the momentum
+// equation, density after the continuity equation, positions after the move and the
+// shifting, pressure after the walls', n and the surface flags after their detection).
 
 #include "solver/PressureScheme.hpp"
 
-namespace mps::pressure {
+namespace mps::solver {
 
 /// The weakly compressible MPS: equation of state, continuity, explicit substeps.
-class WeaklyCompressibleJandaghianShakibaeinia2020 : public solver::PressureScheme
+class WeaklyCompressibleJandaghianShakibaeinia2020 : public PressureScheme
 {
 public:
-    /// From weaklyCompressibleCoeffs; the density of the fluid and wall particles from their
-    /// pressure by the inverse of the Tait equation.
+    /// From weaklyCompressibleCoeffs; the density of the fluid and wall particles from the
+    /// start time's rho, or from their pressure by the inverse of the Tait equation. solution: system/mpsSolution (its
+    /// entries of the semi-implicit scheme are named in the log as unused).
     WeaklyCompressibleJandaghianShakibaeinia2020(const io::Dictionary& dict,
-                                                 solver::SchemeContext& context);
+                                                 const io::Dictionary& solution, FlowState& flow);
     word name() const override { return "weaklyCompressible"; }
     void advance(scalar t, scalar dt) override;
     /// The number of substeps and the range of rho/rho0 - 1 over the fluid.
@@ -57,30 +65,33 @@ public:
     label substeps(scalar dt) const;
     scalar soundSpeed() const { return c0_; }
     /// rho of every particle (that of the dummy particles is not used).
-    const scalarField& density() const { return density_; }
+    const scalarField& density() const { return flow_.particles.density; }
 
 private:
     void initialWallPressure();
+    void initialDensity();
     void extrapolateWallPressure();
-    void followReordering();
     /// From t - h to t.
     void substep(scalar h, scalar t);
+    void detectFreeSurface();
     void equationOfState();
+    void assignWallPressure();
     void accelerate(scalar h);
     void continuity(scalar h);
     void move(scalar h);
+    void shiftParticles();
+    void checkHaloMargin() const;
 
-    solver::SchemeContext& context_;
+    FlowState& flow_;
     scalar c0_ = 0, gamma_ = 7, delta_ = 0.1, courant_ = 0.2;
     bool clampNegative_ = true;
     scalar alpha_ = 0; ///< artificial viscosity
     bool extrapolatedWalls_ = false; ///< wall particles: extrapolated pressure, not continuity
-    scalarField density_;
-    labelField densityIds_; ///< the ids in the order of density_ (the Solver reorders)
+    vectorField positionStart_; ///< parallel: where the step started (the halo's margin)
     scalarField divergence_, diffusion_;
     vectorField acceleration_;
     label lastSubsteps_ = 0;
     bool logged_ = false;
 };
 
-} // namespace mps::pressure
+} // namespace mps::solver
