@@ -14,6 +14,9 @@
 //     build/bin/mpsBenchmark --benchmark_filter=FloatingBodies  tutorials/floatingCylinder and
 //                                                  damBreakCubes at their own spacing: the
 //                                                  floating bodies' share, per phase
+//     build/bin/mpsBenchmark --benchmark_filter=WeaklyCompressible  the Zhou case with
+//                                                  system/mpsSolution.weaklyCompressible at two
+//                                                  spacings: per phase, per step and per substep
 // Environment: MPS_BENCH_STEPS (measured steps, default 50), MPS_BENCH_WARMUP (default 200),
 // MPS_BENCH_BOOMERAMG_COEFFS (entries of BoomerAMGCoeffs, e.g. "setupInterval 4;"),
 // MPS_BENCH_SOLUTION (entries appended to system/mpsSolution, e.g. "neighbourSkin 0.3;").
@@ -26,6 +29,7 @@
 #include "pressure/BoomerAMGSolver.hpp"
 #include "pressure/CholmodSolver.hpp"
 #include "solver/Solver.hpp"
+#include "solver/WeaklyCompressibleJandaghianShakibaeinia2020.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -74,9 +78,9 @@ void insertAfterEntry(const fs::path& file, const std::string& keyword, const st
 }
 
 /// A copy of tutorials/<tutorial> at spacing L0 with the given pressure solver (empty: the
-/// tutorial's own).
+/// tutorial's own) and, if solution is given, its system/<solution> as system/mpsSolution.
 fs::path prepareCase(const std::string& tutorial, scalar L0, const std::string& solver,
-                     const std::string& preconditioner)
+                     const std::string& preconditioner, const std::string& solution)
 {
     std::ostringstream name;
     name << "mpsBenchmark-" << tutorial << "-" << L0 << "-" << solver << preconditioner;
@@ -86,6 +90,9 @@ fs::path prepareCase(const std::string& tutorial, scalar L0, const std::string& 
     for (const char* d : {"constant", "system"})
         fs::copy(fs::path(MPS_SOURCE_DIR) / "tutorials" / tutorial / d, dir / d,
                  fs::copy_options::recursive);
+    if (!solution.empty())
+        fs::copy_file(dir / "system" / solution, dir / "system" / "mpsSolution",
+                      fs::copy_options::overwrite_existing);
     std::ostringstream l;
     l << L0;
     replaceEntry(dir / "constant" / "particleProperties", "L0", l.str());
@@ -110,6 +117,7 @@ struct Setup
     int dimension = 2;
     scalar referenceL0 = 0.01, referenceDt = 0.0005; ///< dt = referenceDt L0/referenceL0
     bool moving = true; ///< keep constant/motionProperties (false: the walls stand still)
+    std::string solution; ///< a file of system/ to use as system/mpsSolution (empty: its own)
 };
 
 void runDamBreak(benchmark::State& state, scalar L0, const std::string& solver,
@@ -117,7 +125,7 @@ void runDamBreak(benchmark::State& state, scalar L0, const std::string& solver,
 {
     const int warmup = fromEnvironment("MPS_BENCH_WARMUP", 200);
     const int steps = fromEnvironment("MPS_BENCH_STEPS", 50);
-    const fs::path dir = prepareCase(setup.tutorial, L0, solver, preconditioner);
+    const fs::path dir = prepareCase(setup.tutorial, L0, solver, preconditioner, setup.solution);
     const io::Case caseDir(dir);
 
     std::ostringstream quiet;
@@ -160,6 +168,13 @@ void runDamBreak(benchmark::State& state, scalar L0, const std::string& solver,
     state.counters["particleSteps/s"] = n * steps / wall;
     state.counters["ms/step"] = 1e3 * wall / steps;
     state.counters["PPEiter/step"] = static_cast<double>(iterations) / steps;
+    using WeaklyCompressible = solver::WeaklyCompressibleJandaghianShakibaeinia2020;
+    if (const auto* wc = dynamic_cast<const WeaklyCompressible*>(&mps.pressureScheme()))
+    {
+        const auto substeps = static_cast<double>(wc->substeps(dt));
+        state.counters["substeps/step"] = substeps;
+        state.counters["ms/substep"] = 1e3 * wall / steps / substeps;
+    }
     for (const auto& [phase, seconds] : mps.timer().phases())
         state.counters["ms " + phase] = 1e3 * (seconds - before.seconds(phase)) / steps;
     if (const auto* cholmod = dynamic_cast<const pressure::CholmodSolver*>(mps.linearSolver()))
@@ -219,7 +234,7 @@ void DamBreak3D(benchmark::State& state)
     static const char* names[][2] = {{"PCG", "diagonal"}, {"BoomerAMG", "diagonal"}};
     state.SetLabel(names[state.range(0)][0]);
     runDamBreak(state, 0.0275, names[state.range(0)][0], names[state.range(0)][1],
-                Setup{"damBreak3D", 3, 0.0275, 0.001});
+                Setup{"damBreak3D", 3, 0.0275, 0.001, true, ""});
 }
 
 /// tutorials/sloshing at its own spacing and first step, the tank fixed (0) and rolling (1).
@@ -236,7 +251,7 @@ void MovingWalls(benchmark::State& state)
     const scalar dt = source.readDict("system/controlDict").get<scalar>("deltaT");
     const bool moving = state.range(0) == 1;
     state.SetLabel(moving ? "rolling tank" : "fixed tank");
-    runDamBreak(state, L0, "", "", Setup{"sloshing", 2, L0, dt, moving});
+    runDamBreak(state, L0, "", "", Setup{"sloshing", 2, L0, dt, moving, ""});
 }
 
 /// A tutorial with floating bodies at its own spacing and first step: the bodies' share of the
@@ -258,7 +273,17 @@ void FloatingBodies(benchmark::State& state)
     const int dimension = particleProperties.get<int>("dimension");
     const scalar dt = source.readDict("system/controlDict").get<scalar>("deltaT");
     state.SetLabel(name);
-    runDamBreak(state, L0, "", "", Setup{name, dimension, L0, dt, true});
+    runDamBreak(state, L0, "", "", Setup{name, dimension, L0, dt, true, ""});
+}
+
+/// The Zhou case with the tutorial's weakly compressible file (its substeps at courant 0.3 of
+/// L0/c0 under the paper's step, scaled with L0).
+void WeaklyCompressible(benchmark::State& state)
+{
+    const scalar L0 = 1e-4 * static_cast<scalar>(state.range(0));
+    Setup setup;
+    setup.solution = "mpsSolution.weaklyCompressible";
+    runDamBreak(state, L0, "", "", setup);
 }
 
 } // namespace
@@ -274,6 +299,8 @@ BENCHMARK(BoomerAMG)->Arg(100)->Arg(50)->Arg(25)->Iterations(1)->UseManualTime()
 BENCHMARK(DamBreak3D)->DenseRange(0, 1)->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
 BENCHMARK(MovingWalls)->DenseRange(0, 1)->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
 BENCHMARK(FloatingBodies)->DenseRange(0, 1)->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
+BENCHMARK(WeaklyCompressible)->Arg(100)->Arg(50)->Iterations(1)->UseManualTime()
+    ->Unit(benchmark::kSecond);
 // a coarse, quick case for the smoke test
 BENCHMARK(DamBreak)->Name("Smoke")->Arg(400)->Iterations(1)->UseManualTime();
 

@@ -1,8 +1,10 @@
 #include "solver/FlowState.hpp"
 
+#include "core/Error.hpp"
 #include "kernel/KernelSetup.hpp"
 #include "operators/GradientModel.hpp"
 
+#include <algorithm>
 #include <iostream>
 
 namespace mps::solver {
@@ -67,6 +69,19 @@ void FlowState::moveWalls(scalar t)
     if (movingWalls.empty()) return;
     PhaseTimer::Scope scope(timer, "moving walls");
     movingWalls.moveTo(particles, t);
+}
+
+void FlowState::checkHaloMargin(const vectorField& start) const
+{
+    scalar moved = 0;
+    for (std::size_t i = 0; i < ownedParticles(); ++i)
+        if (particles.isFluid(i)) moved = std::max(moved, (particles.position[i] - start[i]).norm());
+    moved = maxOverRanks(moved);
+    if (moved > parallel->margin())
+        throw FatalError("a particle moved " + std::to_string(moved) +
+                         " m in one step, more than the halo's margin of " +
+                         std::to_string(parallel->margin()) + " m (0.25 re) that -parallel "
+                         "allows: reduce deltaT or maxCo (system/controlDict)");
 }
 
 std::size_t FlowState::ownedParticles() const

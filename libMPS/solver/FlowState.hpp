@@ -52,6 +52,9 @@ struct FlowState
     {
         if (parallel) parallel->refresh(field);
     }
+    /// A parallel run: the halo built at start (this rank's positions then) holds every
+    /// neighbour while no particle has moved further than its margin; an error otherwise.
+    void checkHaloMargin(const vectorField& start) const;
     /// This rank's own particles (the first of the set).
     std::size_t ownedParticles() const;
     /// The sum over the ranks of a list of values (empty in a serial run: nothing to add).

@@ -131,18 +131,7 @@ void SemiImplicitScheme::shareMoved()
 {
     if (!flow_.parallel) return;
     PhaseTimer::Scope scope(flow_.timer, "halo exchange");
-    const ParticleSet& particles = flow_.particles;
-    const std::size_t owned = flow_.ownedParticles();
-    scalar moved = 0;
-    for (std::size_t i = 0; i < owned; ++i)
-        if (particles.isFluid(i))
-            moved = std::max(moved, (particles.position[i] - positionOld_[i]).norm());
-    moved = flow_.maxOverRanks(moved);
-    if (moved > flow_.parallel->margin())
-        throw FatalError("a particle moved " + std::to_string(moved) +
-                         " m in one step, more than the halo's margin of " +
-                         std::to_string(flow_.parallel->margin()) + " m (0.25 re) that -parallel "
-                         "allows: reduce deltaT or maxCo (system/controlDict)");
+    flow_.checkHaloMargin(positionOld_);
     flow_.shareWithHalo(flow_.particles.position);
     flow_.shareWithHalo(flow_.particles.velocity);
 }

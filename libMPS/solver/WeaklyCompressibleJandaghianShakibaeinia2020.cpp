@@ -43,7 +43,7 @@ WeaklyCompressibleJandaghianShakibaeinia2020::WeaklyCompressibleJandaghianShakib
                          "semiImplicit only so far (system/mpsSolution)");
     const io::Dictionary dict = io::coeffsDict(parent, "weaklyCompressible");
     dict.checkKeywords({"soundSpeed", "gamma", "densityDiffusion", "courant", "clampNegative",
-                        "artificialViscosity", "wallParticles"});
+                        "artificialViscosity", "wallParticles", "shiftingInContinuity"});
     if (!dict.found("soundSpeed"))
         dict.fatal("weaklyCompressibleCoeffs needs soundSpeed, the speed of sound c0 in m/s "
                    "(about 10 times the fastest flow speed)",
@@ -54,6 +54,7 @@ WeaklyCompressibleJandaghianShakibaeinia2020::WeaklyCompressibleJandaghianShakib
     courant_ = dict.getOrDefault<scalar>("courant", 0.2);
     clampNegative_ = dict.getOrDefault<bool>("clampNegative", true);
     alpha_ = dict.getOrDefault<scalar>("artificialViscosity", 0.0);
+    shiftingInContinuity_ = dict.getOrDefault<bool>("shiftingInContinuity", false);
     extrapolatedWalls_ =
         dict.getWordOrDefault("wallParticles", {"continuity", "extrapolated"}, "continuity") ==
         "extrapolated";
@@ -67,7 +68,8 @@ WeaklyCompressibleJandaghianShakibaeinia2020::WeaklyCompressibleJandaghianShakib
                    lineOf(dict, "courant"));
     std::cout << "    soundSpeed " << c0_ << " m/s, gamma " << gamma_ << ", densityDiffusion "
               << delta_ << ", courant " << courant_ << ", negative pressure "
-              << (clampNegative_ ? "set to 0" : "kept") << " in the momentum equation\n"
+              << (clampNegative_ ? "set to 0" : "kept") << " in the momentum equation, shifts "
+              << (shiftingInContinuity_ ? "in" : "not in") << " the continuity equation\n"
               << "    no pressure Poisson equation and no free-surface condition: the freeSurface "
                  "model flags particles for shifting, wall pressure and output only"
               << std::endl;
@@ -183,7 +185,7 @@ void WeaklyCompressibleJandaghianShakibaeinia2020::substep(scalar h, scalar t)
     move(h);
     flow_.moveWalls(t);
     shiftParticles();
-    checkHaloMargin();
+    if (flow_.parallel) flow_.checkHaloMargin(positionStart_);
 }
 
 // n and the surface flags: for the shifting model, Adami's extrapolation and the output only
@@ -222,28 +224,30 @@ void WeaklyCompressibleJandaghianShakibaeinia2020::assignWallPressure()
 void WeaklyCompressibleJandaghianShakibaeinia2020::shiftParticles()
 {
     PhaseTimer::Scope scope(flow_.timer, "shifting");
-    flow_.shareWithHalo(flow_.particles.position);
-    flow_.shifting->shift(flow_.particles, flow_.neighbours, flow_.weights.gradient,
-                          flow_.kernel);
-    flow_.shareWithHalo(flow_.particles.position);
+    ParticleSet& particles = flow_.particles;
+    flow_.shareWithHalo(particles.position);
+    if (shiftingInContinuity_) shift_ = particles.position;
+    flow_.shifting->shift(particles, flow_.neighbours, flow_.weights.gradient, flow_.kernel);
+    flow_.shareWithHalo(particles.position);
+    if (shiftingInContinuity_) continuityOfShifts();
 }
 
-// parallel: the halo built at the start of the step holds every neighbour as long as no
-// particle has moved further than its margin since then
-void WeaklyCompressibleJandaghianShakibaeinia2020::checkHaloMargin() const
+// rho_i <- rho_i (1 - <div dr>_i), dr the shifts, <div> the continuity's divergence: a shift
+// that spreads the particles lowers their density as a flow that spread them would, so that
+// the density keeps following the particles' spacing (without it the shifting of the Zhou
+// case spreads the bulk to n = 0.95 n0 at rho = rho0: docs/method.md)
+void WeaklyCompressibleJandaghianShakibaeinia2020::continuityOfShifts()
 {
-    if (!flow_.parallel) return;
-    const ParticleSet& particles = flow_.particles;
-    scalar moved = 0;
-    for (std::size_t i = 0; i < flow_.ownedParticles(); ++i)
-        if (particles.isFluid(i))
-            moved = std::max(moved, (particles.position[i] - positionStart_[i]).norm());
-    moved = flow_.maxOverRanks(moved);
-    if (moved > flow_.parallel->margin())
-        throw FatalError("a particle moved " + std::to_string(moved) +
-                         " m in one step, more than the halo's margin of " +
-                         std::to_string(flow_.parallel->margin()) + " m (0.25 re) that -parallel "
-                         "allows: reduce deltaT or maxCo (system/controlDict)");
+    ParticleSet& particles = flow_.particles;
+    const std::size_t n = particles.size();
+    for (std::size_t i = 0; i < n; ++i) shift_[i] = particles.position[i] - shift_[i];
+    operators::divergence(particles, flow_.neighbours, flow_.weights.gradient, shift_,
+                          flow_.kernel.n0Gradient(), flow_.kernel.dimension(), divergence_,
+                          flow_.wallPressure->dummiesInGradient());
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+        if (particles.hasPressure(i)) particles.density[i] *= 1 - divergence_[i];
+    flow_.shareWithHalo(particles.density);
 }
 
 // p_i = Tait(rho_i) for the fluid and wall particles (negative values set to 0 if clamped)

@@ -26,11 +26,12 @@
 // sources) and the output. Not read: system/mpsSolution's pressure, collision and wallRepulsion,
 // system/mpsSchemes' gradient and positionUpdate (named once in the log when present).
 // weaklyCompressibleCoeffs { soundSpeed c0 [m/s]; gamma 7; densityDiffusion 0.1; courant 0.2;
-// clampNegative yes; artificialViscosity 0; wallParticles continuity; }: artificialViscosity is
-// Monaghan's alpha as a Laplacian viscosity nu = alpha c0 re / (2 (d + 2)); wallParticles
-// extrapolated gives the wall particles the fluid pressure extrapolated as the dummies' (Adami
-// et al. 2012, eq. 27) instead of their own density's. docs/method.md has the choices and
-// their measured results.
+// clampNegative yes; artificialViscosity 0; wallParticles continuity; shiftingInContinuity no; }:
+// artificialViscosity is Monaghan's alpha as a Laplacian viscosity nu = alpha c0 re / (2 (d + 2));
+// wallParticles extrapolated gives the wall particles the fluid pressure extrapolated as the
+// dummies' (Adami et al. 2012, eq. 27) instead of their own density's; shiftingInContinuity yes
+// takes the shifts dr into the density, rho_i <- rho_i (1 - <div dr>_i). docs/method.md has the
+// choices and their measured results.
 // The density is the particles' field rho (ParticleSet::density): written with each time and
 // read back on a restart, so that a restarted run continues bit for bit; a start time without
 // it (createParticles) takes it from the pressure. In a parallel run each substep refreshes
@@ -80,13 +81,15 @@ private:
     void continuity(scalar h);
     void move(scalar h);
     void shiftParticles();
-    void checkHaloMargin() const;
+    void continuityOfShifts();
 
     FlowState& flow_;
     scalar c0_ = 0, gamma_ = 7, delta_ = 0.1, courant_ = 0.2;
     bool clampNegative_ = true;
     scalar alpha_ = 0; ///< artificial viscosity
     bool extrapolatedWalls_ = false; ///< wall particles: extrapolated pressure, not continuity
+    bool shiftingInContinuity_ = false; ///< the shifts' divergence changes the density
+    vectorField shift_; ///< positions before the shifting, then the shifts
     vectorField positionStart_; ///< parallel: where the step started (the halo's margin)
     scalarField divergence_, diffusion_;
     vectorField acceleration_;

@@ -10,6 +10,7 @@
 #include "neighbours/CellList.hpp"
 #include "operators/DensityDiffusionMolteniColagrossi2009.hpp"
 #include "operators/LaplacianModel.hpp"
+#include "shifting/ParticleShifting.hpp"
 #include "solver/WeaklyCompressibleJandaghianShakibaeinia2020.hpp"
 #include "solver/Solver.hpp"
 
@@ -478,4 +479,65 @@ TEST(WeaklyCompressible, readsNoPressureEquationAndNamesTheUnusedEntries)
         EXPECT_EQ(e.message(), "keyword pressure is undefined in dictionary "
                                "\"system/mpsSolution\"");
     }
+}
+
+namespace {
+
+/// A shifting that spreads every fluid particle from (0.1, 0.1) by 1e-4 of its distance: a
+/// uniform expansion, whose divergence is 2e-4 in 2-D.
+class UniformExpansion : public shifting::ParticleShifting
+{
+public:
+    static constexpr scalar rate = 1e-4;
+    UniformExpansion(const io::Dictionary&, scalar) {}
+    word name() const override { return "testUniformExpansion"; }
+    void shift(ParticleSet& particles, const NeighbourList&, const std::vector<scalar>&,
+               const kernel::Kernel&) override
+    {
+        for (std::size_t i = 0; i < particles.size(); ++i)
+            if (particles.isFluid(i))
+                particles.position[i] += rate * (particles.position[i] - Vector(0.1, 0.1, 0));
+    }
+};
+const bool expansionAdded =
+    shifting::shiftingModels().add<UniformExpansion>("testUniformExpansion");
+
+} // namespace
+
+// shiftingInContinuity yes: rho_i <- rho_i (1 - <div dr>_i). One substep of a column whose
+// shifting spreads it uniformly: a fluid particle whose support is full of fluid (its
+// divergence exact on the lattice) ends with the density of the run without the term times
+// 1 - d rate (to the rate squared); without the term the shift leaves the density alone.
+TEST(WeaklyCompressible, shiftingInContinuityTakesTheShiftsDivergenceIntoTheDensity)
+{
+    auto oneSubstep = [](const std::string& name, const std::string& shiftingInContinuity) {
+        solver::Solver s(makeCase(name, 0.02,
+                                  "pressureScheme { model weaklyCompressible; "
+                                  "weaklyCompressibleCoeffs { soundSpeed 20; shiftingInContinuity " +
+                                      shiftingInContinuity +
+                                      "; } }\nfreeSurface { model numberDensity; }\n"
+                                      "wallPressure { model Adami2012; }\n"
+                                      "shifting { model testUniformExpansion; }\n"),
+                         column(0.02, 0.2, 0.2));
+        s.step(1e-4, 1); // one substep (h = 2e-4 s)
+        return s.particles();
+    };
+    const ParticleSet with = oneSubstep("shiftingInContinuity", "yes");
+    const ParticleSet without = oneSubstep("shiftingNotInContinuity", "no");
+    int interior = 0;
+    for (std::size_t i = 0; i < with.size(); ++i)
+    {
+        if (!with.isFluid(i)) continue;
+        // the same particle, moved by the same flow and shift in both runs
+        ASSERT_EQ(with.id[i], without.id[i]);
+        ASSERT_EQ(with.position[i], without.position[i]);
+        const Vector& r = with.position[i];
+        if (std::abs(r.x() - 0.1) > 0.045 || std::abs(r.y() - 0.1) > 0.045) continue;
+        ++interior;
+        // r_ij is taken after the shift, (1 + rate) times its length before
+        const scalar rate = UniformExpansion::rate;
+        EXPECT_NEAR(with.density[i] / without.density[i], 1 - 2 * rate * (1 + rate), 1e-11)
+            << r.transpose();
+    }
+    EXPECT_EQ(interior, 16);
 }
