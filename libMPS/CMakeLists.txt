@@ -24,6 +24,7 @@ add_library(MPS SHARED
     kernel/LinearWeight.cpp
     kernel/WeightFunction.cpp
     neighbours/CellList.cpp
+    neighbours/VerletList.cpp
     operators/Operators.cpp
     operators/NumberDensityRate.cpp
     operators/DensityDiffusionMolteniColagrossi2009.cpp

@@ -23,6 +23,7 @@ mps_unit_test(testMotion unit/motion/MotionFunctionTest.cpp)
 mps_unit_test(testRigidBody unit/bodies/RigidBodyTest.cpp unit/bodies/BodyMotionTest.cpp)
 mps_unit_test(testKernel unit/kernel/KernelTest.cpp)
 mps_unit_test(testCellList unit/neighbours/CellListTest.cpp)
+mps_unit_test(testVerletList unit/neighbours/VerletListTest.cpp)
 mps_unit_test(testOperators unit/operators/OperatorsTest.cpp)
 mps_unit_test(testOperatorModels unit/operators/GradientModelTest.cpp
                                  unit/operators/LaplacianModelTest.cpp)

@@ -43,7 +43,8 @@ WeaklyCompressibleJandaghianShakibaeinia2020::WeaklyCompressibleJandaghianShakib
                          "semiImplicit only so far (system/mpsSolution)");
     const io::Dictionary dict = io::coeffsDict(parent, "weaklyCompressible");
     dict.checkKeywords({"soundSpeed", "gamma", "densityDiffusion", "courant", "clampNegative",
-                        "artificialViscosity", "wallParticles", "shiftingInContinuity"});
+                        "artificialViscosity", "wallParticles", "shiftingInContinuity",
+                        "neighbourSkin"});
     if (!dict.found("soundSpeed"))
         dict.fatal("weaklyCompressibleCoeffs needs soundSpeed, the speed of sound c0 in m/s "
                    "(about 10 times the fastest flow speed)",
@@ -55,6 +56,13 @@ WeaklyCompressibleJandaghianShakibaeinia2020::WeaklyCompressibleJandaghianShakib
     clampNegative_ = dict.getOrDefault<bool>("clampNegative", true);
     alpha_ = dict.getOrDefault<scalar>("artificialViscosity", 0.0);
     shiftingInContinuity_ = dict.getOrDefault<bool>("shiftingInContinuity", false);
+    const scalar skin = dict.getOrDefault<scalar>("neighbourSkin", 0.0);
+    if (skin < 0)
+        dict.fatal("neighbourSkin must be 0 (a search every substep) or positive (in L0)",
+                   lineOf(dict, "neighbourSkin"));
+    if (skin > 0)
+        verlet_ = std::make_unique<VerletList>(flow_.properties.dimension,
+                                               skin * flow_.properties.L0);
     extrapolatedWalls_ =
         dict.getWordOrDefault("wallParticles", {"continuity", "extrapolated"}, "continuity") ==
         "extrapolated";
@@ -70,6 +78,11 @@ WeaklyCompressibleJandaghianShakibaeinia2020::WeaklyCompressibleJandaghianShakib
               << delta_ << ", courant " << courant_ << ", negative pressure "
               << (clampNegative_ ? "set to 0" : "kept") << " in the momentum equation, shifts "
               << (shiftingInContinuity_ ? "in" : "not in") << " the continuity equation\n"
+              << "    neighbours: "
+              << (verlet_ ? "a search each step with a skin of " + std::to_string(skin) +
+                                " L0, filtered in the later substeps"
+                          : std::string("a search every substep"))
+              << "\n"
               << "    no pressure Poisson equation and no free-surface condition: the freeSurface "
                  "model flags particles for shifting, wall pressure and output only"
               << std::endl;
@@ -167,16 +180,16 @@ void WeaklyCompressibleJandaghianShakibaeinia2020::advance(scalar t, scalar dt)
     if (flow_.parallel) positionStart_ = flow_.particles.position;
     // the last substep ends at t + dt exactly, where the Solver's time is after the step
     for (label k = 0; k < n; ++k)
-        substep(h, k + 1 == n ? t + dt : t + static_cast<scalar>(k + 1) * h);
+        substep(h, k + 1 == n ? t + dt : t + static_cast<scalar>(k + 1) * h, k == 0);
     // the written and probed pressure is that of the final density
     equationOfState();
 }
 
 // One substep, from t - h to t: the verbs of symplectic Euler with the walls' pressure before
 // the momentum equation and the shifting after the move
-void WeaklyCompressibleJandaghianShakibaeinia2020::substep(scalar h, scalar t)
+void WeaklyCompressibleJandaghianShakibaeinia2020::substep(scalar h, scalar t, bool first)
 {
-    flow_.findNeighbours();
+    findNeighbours(first);
     detectFreeSurface();
     equationOfState();
     assignWallPressure();
@@ -186,6 +199,16 @@ void WeaklyCompressibleJandaghianShakibaeinia2020::substep(scalar h, scalar t)
     flow_.moveWalls(t);
     shiftParticles();
     if (flow_.parallel) flow_.checkHaloMargin(positionStart_);
+}
+
+// With a skin, the step's first substep searches (the Solver may have reordered or, in
+// parallel, migrated the particles before it) and the later ones filter its candidates
+void WeaklyCompressibleJandaghianShakibaeinia2020::findNeighbours(bool firstSubstep)
+{
+    if (!verlet_) return flow_.findNeighbours();
+    PhaseTimer::Scope scope(flow_.timer, "neighbour search");
+    verlet_->build(flow_.particles, flow_.kernel.maxRadius(), flow_.neighbours, firstSubstep);
+    flow_.kernel.weigh(flow_.neighbours, flow_.weights);
 }
 
 // n and the surface flags: for the shifting model, Adami's extrapolation and the output only

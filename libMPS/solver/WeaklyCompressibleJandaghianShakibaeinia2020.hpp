@@ -26,12 +26,15 @@
 // sources) and the output. Not read: system/mpsSolution's pressure, collision and wallRepulsion,
 // system/mpsSchemes' gradient and positionUpdate (named once in the log when present).
 // weaklyCompressibleCoeffs { soundSpeed c0 [m/s]; gamma 7; densityDiffusion 0.1; courant 0.2;
-// clampNegative yes; artificialViscosity 0; wallParticles continuity; shiftingInContinuity no; }:
+// clampNegative yes; artificialViscosity 0; wallParticles continuity; shiftingInContinuity no;
+// neighbourSkin 0; }:
 // artificialViscosity is Monaghan's alpha as a Laplacian viscosity nu = alpha c0 re / (2 (d + 2));
 // wallParticles extrapolated gives the wall particles the fluid pressure extrapolated as the
 // dummies' (Adami et al. 2012, eq. 27) instead of their own density's; shiftingInContinuity yes
-// takes the shifts dr into the density, rho_i <- rho_i (1 - <div dr>_i). docs/method.md has the
-// choices and their measured results.
+// takes the shifts dr into the density, rho_i <- rho_i (1 - <div dr>_i); neighbourSkin s > 0
+// (in L0) searches once a step for the candidates within re + s L0 and filters them in the
+// later substeps (neighbours/VerletList.hpp). docs/method.md has the choices and their
+// measured results.
 // The density is the particles' field rho (ParticleSet::density): written with each time and
 // read back on a restart, so that a restarted run continues bit for bit; a start time without
 // it (createParticles) takes it from the pressure. In a parallel run each substep refreshes
@@ -39,6 +42,7 @@
 // equation, density after the continuity equation, positions after the move and the
 // shifting, pressure after the walls', n and the surface flags after their detection).
 
+#include "neighbours/VerletList.hpp"
 #include "solver/PressureScheme.hpp"
 
 namespace mps::solver {
@@ -72,8 +76,9 @@ private:
     void initialWallPressure();
     void initialDensity();
     void extrapolateWallPressure();
-    /// From t - h to t.
-    void substep(scalar h, scalar t);
+    /// From t - h to t (first: the step's first substep).
+    void substep(scalar h, scalar t, bool first);
+    void findNeighbours(bool firstSubstep);
     void detectFreeSurface();
     void equationOfState();
     void assignWallPressure();
@@ -90,6 +95,7 @@ private:
     bool extrapolatedWalls_ = false; ///< wall particles: extrapolated pressure, not continuity
     bool shiftingInContinuity_ = false; ///< the shifts' divergence changes the density
     vectorField shift_; ///< positions before the shifting, then the shifts
+    std::unique_ptr<VerletList> verlet_; ///< with neighbourSkin > 0
     vectorField positionStart_; ///< parallel: where the step started (the halo's margin)
     scalarField divergence_, diffusion_;
     vectorField acceleration_;

@@ -172,4 +172,4 @@ INSTANTIATE_TEST_SUITE_P(Corpus, RegressionBadInput, ::testing::ValuesIn(readCor
 
 // every case of the corpus is read (a case lost to a parsing slip, or dropped, fails here):
 // a case added or removed changes this number and the README's with it
-TEST(RegressionBadInputCorpus, holdsSeventyTwoCases) { EXPECT_EQ(readCorpus().size(), 72u); }
+TEST(RegressionBadInputCorpus, holdsSeventyThreeCases) { EXPECT_EQ(readCorpus().size(), 73u); }
