@@ -120,11 +120,7 @@ void CellList::build(const ParticleSet& particles, scalar radius, NeighbourList&
         forEachNeighbour(i, [&](int, scalar) { ++c; });
         count_[i] = c;
     }
-    list.offset.resize(n + 1);
-    list.offset[0] = 0;
-    for (std::size_t i = 0; i < n; ++i) list.offset[i + 1] = list.offset[i] + count_[i];
-    list.index.resize(list.offset[n]);
-    list.distance.resize(list.offset[n]);
+    list.setRowSizes(count_);
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::size_t i = 0; i < n; ++i)
     {
