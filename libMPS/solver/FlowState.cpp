@@ -75,7 +75,8 @@ void FlowState::checkHaloMargin(const vectorField& start) const
 {
     scalar moved = 0;
     for (std::size_t i = 0; i < ownedParticles(); ++i)
-        if (particles.isFluid(i)) moved = std::max(moved, (particles.position[i] - start[i]).norm());
+        if (particles.isFluid(i))
+            moved = std::max(moved, (particles.position[i] - start[i]).norm());
     moved = maxOverRanks(moved);
     if (moved > parallel->margin())
         throw FatalError("a particle moved " + std::to_string(moved) +

@@ -5,7 +5,8 @@
 //   semiImplicit        the pressure Poisson equation of the paper (Wu, Tan & Xing 2014, eq. 4):
 //                       prediction, PPE, correction (SemiImplicitScheme.hpp)
 //   weaklyCompressible  an equation of state for the pressure, density by the continuity
-//                       equation, explicit substeps (WeaklyCompressibleJandaghianShakibaeinia2020.hpp)
+//                       equation, explicit substeps
+//                       (WeaklyCompressibleJandaghianShakibaeinia2020.hpp)
 // Each scheme borrows the FlowState (the particles, neighbours and shared models) and owns the
 // models it alone uses; the entries of system/mpsSolution and system/mpsSchemes it does not
 // read are named once in the log.

@@ -6,7 +6,8 @@
 //                         (bodies/FloatingBody.hpp)
 //   recordStartOfStep     the PPE source notes what it needs of r^n, v^n (the error-
 //                         compensating source: n^n, Dn/Dt^n; the others nothing)
-//   predict               v* = v^n + dt (g + nu lap v^n + f_wall), r* = r^n + dt v*  (eqs. 2, 3, 16)
+//   predict               v* = v^n + dt (g + nu lap v^n + f_wall), r* = r^n + dt v*
+//                                                                          (eqs. 2, 3, 16)
 //                         (lap: the Laplacian model, system/mpsSchemes `laplacian`, as in the PPE)
 //   moveWalls             not in the paper: the walls of moving parts to t^{n+1}, with their
 //                         velocity there (constant/motionProperties, motion/MovingWalls.hpp)

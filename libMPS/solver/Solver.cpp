@@ -1,10 +1,9 @@
 #include "solver/Solver.hpp"
 
 #include "core/Error.hpp"
-#include "kernel/KernelSetup.hpp"
-#include "operators/Operators.hpp"
 #include "solver/TimeStepControl.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -104,26 +103,27 @@ void Solver::checkSolution(scalar dt) const
 
 void Solver::checkSolutionHere(scalar dt) const
 {
+    const ParticleSet& particles = flow_.particles;
     // a particle that jumps further than the kernel radius in one step has run away; the
     // first such particle (lowest index) is reported, whatever the number of threads
     const scalar limit = flow_.kernel.maxRadius() / dt;
-    const std::size_t n = flow_.particles.size();
+    const std::size_t n = particles.size();
     std::size_t first = n;
 #pragma omp parallel for schedule(static) reduction(min : first)
     for (std::size_t i = 0; i < n; ++i)
     {
-        if (!flow_.particles.isFluid(i)) continue;
-        const Vector& r = flow_.particles.position[i];
-        const Vector& v = flow_.particles.velocity[i];
-        const bool finite = r.allFinite() && v.allFinite() && std::isfinite(flow_.particles.pressure[i]);
+        if (!particles.isFluid(i)) continue;
+        const Vector& r = particles.position[i];
+        const Vector& v = particles.velocity[i];
+        const bool finite = r.allFinite() && v.allFinite() && std::isfinite(particles.pressure[i]);
         if (!finite || v.norm() > limit) first = std::min(first, i);
     }
     if (first == n) return;
-    const Vector& r = flow_.particles.position[first];
-    const Vector& v = flow_.particles.velocity[first];
-    const bool finite = r.allFinite() && v.allFinite() && std::isfinite(flow_.particles.pressure[first]);
+    const Vector& r = particles.position[first];
+    const Vector& v = particles.velocity[first];
+    const bool finite = r.allFinite() && v.allFinite() && std::isfinite(particles.pressure[first]);
     std::ostringstream s;
-    s << "the solution has diverged: particle id " << flow_.particles.id[first] << " at (" << r.x()
+    s << "the solution has diverged: particle id " << particles.id[first] << " at (" << r.x()
       << " " << r.y() << " " << r.z() << ") has velocity (" << v.x() << " " << v.y() << " "
       << v.z() << ")" << (finite ? " faster than re/dt = " + std::to_string(limit) + " m/s"
                                  : " (not finite)");
@@ -140,7 +140,10 @@ scalar Solver::maxFluidSpeed() const
     return flow_.maxOverRanks(vmax);
 }
 
-label Solver::fluidParticles() const { return flow_.sumOverRanks(flow_.particles.count(ParticleType::fluid)); }
+label Solver::fluidParticles() const
+{
+    return flow_.sumOverRanks(flow_.particles.count(ParticleType::fluid));
+}
 
 label Solver::surfaceParticles() const
 {

@@ -284,7 +284,8 @@ void WeaklyCompressibleJandaghianShakibaeinia2020::equationOfState()
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
         if (particles.hasPressure(i))
-            particles.pressure[i] = std::max(taitPressure(particles.density[i], rho0, c0_, gamma_), floor);
+            particles.pressure[i] =
+                std::max(taitPressure(particles.density[i], rho0, c0_, gamma_), floor);
 }
 
 // u^{k+1} = u^k + h [ -1/rho_i d/n0 sum_j (p_i + p_j) r_ij/|r_ij|^2 w_ij + nu <lap u>_i + g ]

@@ -7,24 +7,26 @@
 //     <div u>_i = d/n0 sum_j (u_j - u_i).r_ij/|r_ij|^2 w_ij      (the divergence of eq. 9's pair
 //                 vector, over fluid, wall and, with a wall-pressure model, dummy neighbours)
 //     D_i       the delta-MPS diffusion, operators/DensityDiffusionMolteniColagrossi2009.hpp
-//   p_i = c0^2 rho0/gamma [(rho_i/rho0)^gamma - 1]                 Tait (Monaghan 1994, J. Comput.
-//   Phys. 110:399) Du_i/Dt = -1/rho_i d/n0 sum_j (p_i + p_j) r_ij/|r_ij|^2 w_ij + nu <lap u>_i + g
+//   p_i = c0^2 rho0/gamma [(rho_i/rho0)^gamma - 1]       Tait (Monaghan 1994, J. Comput. Phys.
+//                                                        110:399)
+//   Du_i/Dt = -1/rho_i d/n0 sum_j (p_i + p_j) r_ij/|r_ij|^2 w_ij + nu <lap u>_i + g
 //             (the pairwise, momentum-conserving pressure gradient: equal and opposite pair
 //             forces; exact for a linear field inside a lattice)
 // with r_ij = r_j - r_i, the gradient's radius and weights, n0 its reference value. Wall
 // particles evolve a density too (their continuity sees the fluid moving towards them, with
 // their own velocity where they move); dummy particles take the wall-pressure model's pressure
-// (Adami2012: the fluid pressure extrapolated with rho (g - a_wall) . r). Negative pressure is set to 0 in the momentum equation
-// (clampNegative yes): the pair term (p_i + p_j) of two particles at negative pressure pulls them
-// together, the tensile instability, which nothing here corrects; the density is kept.
+// (Adami2012: the fluid pressure extrapolated with rho (g - a_wall) . r). Negative pressure is
+// set to 0 in the momentum equation (clampNegative yes): the pair term (p_i + p_j) of two
+// particles at negative pressure pulls them together, the tensile instability, which nothing
+// here corrects; the density is kept.
 // Time integration: symplectic Euler in ceil(dt / (courant L0/c0)) substeps of each step dt of
 // controlDict: u^{k+1} = u^k + h a(r^k, rho^k, u^k); rho^{k+1} = rho^k + h Drho/Dt(r^k, u^{k+1});
 // r^{k+1} = r^k + h u^{k+1}, the walls of moving parts to t^{k+1} (MovingWalls.hpp); then the
-// shifting model, every substep. No PPE, no free-surface
-// boundary condition (at the surface rho stays near rho0, so p near 0): the freeSurface detector
-// only flags particles for the shifting model, the wall-pressure model (Adami2012 skips flagged
-// sources) and the output. Not read: system/mpsSolution's pressure, collision and wallRepulsion,
-// system/mpsSchemes' gradient and positionUpdate (named once in the log when present).
+// shifting model, every substep. No PPE, no free-surface boundary condition (at the surface rho
+// stays near rho0, so p near 0): the freeSurface detector only flags particles for the shifting
+// model, the wall-pressure model (Adami2012 skips flagged sources) and the output. Not read:
+// system/mpsSolution's pressure, collision and wallRepulsion, system/mpsSchemes' gradient and
+// positionUpdate (named once in the log when present).
 // weaklyCompressibleCoeffs { soundSpeed c0 [m/s]; gamma 7; densityDiffusion 0.1; courant 0.2;
 // clampNegative yes; artificialViscosity 0; wallParticles continuity; shiftingInContinuity no;
 // neighbourSkin 0; }:
@@ -52,8 +54,9 @@ class WeaklyCompressibleJandaghianShakibaeinia2020 : public PressureScheme
 {
 public:
     /// From weaklyCompressibleCoeffs; the density of the fluid and wall particles from the
-    /// start time's rho, or from their pressure by the inverse of the Tait equation. solution: system/mpsSolution (its
-    /// entries of the semi-implicit scheme are named in the log as unused).
+    /// start time's rho, or from their pressure by the inverse of the Tait equation.
+    /// solution: system/mpsSolution (its entries of the semi-implicit scheme are named in the
+    /// log as unused).
     WeaklyCompressibleJandaghianShakibaeinia2020(const io::Dictionary& dict,
                                                  const io::Dictionary& solution, FlowState& flow);
     word name() const override { return "weaklyCompressible"; }

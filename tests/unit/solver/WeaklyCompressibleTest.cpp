@@ -513,7 +513,8 @@ TEST(WeaklyCompressible, shiftingInContinuityTakesTheShiftsDivergenceIntoTheDens
     auto oneSubstep = [](const std::string& name, const std::string& shiftingInContinuity) {
         solver::Solver s(makeCase(name, 0.02,
                                   "pressureScheme { model weaklyCompressible; "
-                                  "weaklyCompressibleCoeffs { soundSpeed 20; shiftingInContinuity " +
+                                  "weaklyCompressibleCoeffs { soundSpeed 20; "
+                                  "shiftingInContinuity " +
                                       shiftingInContinuity +
                                       "; } }\nfreeSurface { model numberDensity; }\n"
                                       "wallPressure { model Adami2012; }\n"
