@@ -30,6 +30,8 @@ public:
     virtual void advance(scalar t, scalar dt) = 0;
     /// The log line(s) of the pressure after a step (the PPE's residuals, or the substeps).
     virtual void report(std::ostream& os) const = 0;
+    /// What the end of the log says of the run's solves or searches (empty: nothing).
+    virtual std::string summary() const = 0;
     /// The PPE's linear solver and its last solve, for a scheme that has one (else nullptr).
     virtual const pressure::LinearSolver* linearSolver() const { return nullptr; }
     virtual const pressure::SolverPerformance* lastSolve() const { return nullptr; }

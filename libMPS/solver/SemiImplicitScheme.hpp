@@ -50,6 +50,8 @@ public:
     /// The PPE solver's residuals and iterations (a solve that did not converge has stopped
     /// the run: solvePressure).
     void report(std::ostream& os) const override;
+    /// The linear solver's (CHOLMOD's analyses reused, BoomerAMG's hierarchies built).
+    std::string summary() const override { return linearSolver_->summary(); }
     const pressure::LinearSolver* linearSolver() const override { return linearSolver_.get(); }
     const pressure::SolverPerformance* lastSolve() const override { return &lastSolve_; }
 

@@ -62,6 +62,8 @@ public:
     const pressure::SolverPerformance* lastSolve() const { return scheme_->lastSolve(); }
     const pressure::LinearSolver* linearSolver() const { return scheme_->linearSolver(); }
     const PressureScheme& pressureScheme() const { return *scheme_; }
+    /// The end of the log's line on the run's solves or searches (PressureScheme::summary).
+    std::string summary() const { return scheme_->summary(); }
     label escapedParticles() const { return escaped_; }
     const PhaseTimer& timer() const { return flow_.timer; }
     const motion::MovingWalls& movingWalls() const { return flow_.movingWalls; }

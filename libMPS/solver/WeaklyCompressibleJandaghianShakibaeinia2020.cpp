@@ -360,6 +360,14 @@ void WeaklyCompressibleJandaghianShakibaeinia2020::move(scalar h)
         if (particles.isFluid(i)) particles.position[i] += h * particles.velocity[i];
 }
 
+std::string WeaklyCompressibleJandaghianShakibaeinia2020::summary() const
+{
+    if (!verlet_) return {};
+    return "Neighbour lists (neighbourSkin): " + std::to_string(verlet_->searches()) +
+           " substeps searched, " + std::to_string(verlet_->filters()) +
+           " filtered the last search's candidates";
+}
+
 void WeaklyCompressibleJandaghianShakibaeinia2020::report(std::ostream& os) const
 {
     const ParticleSet& particles = flow_.particles;

@@ -63,6 +63,8 @@ public:
     void advance(scalar t, scalar dt) override;
     /// The number of substeps and the range of rho/rho0 - 1 over the fluid.
     void report(std::ostream& os) const override;
+    /// With a neighbour skin: how many substeps searched and how many filtered.
+    std::string summary() const override;
 
     /// p = c0^2 rho0/gamma ((rho/rho0)^gamma - 1)  [Tait; Monaghan 1994]
     static scalar taitPressure(scalar rho, scalar rho0, scalar c0, scalar gamma);

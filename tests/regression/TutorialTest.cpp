@@ -242,6 +242,10 @@ TEST(RegressionRestart, weaklyCompressibleDamBreakRestartsBitForBit)
     EXPECT_TRUE(fs::exists(restarted / "0.05" / "rho"));
     EXPECT_NE(test::readText(restarted / "log.mpsFoam").find("density from the start time's rho"),
               std::string::npos);
+    // the example file's one search a step (3 substeps a step at L0 = 0.02 m, 200 steps)
+    EXPECT_NE(test::readText(straight / "log.mpsFoam")
+                  .find("Neighbour lists (neighbourSkin): 200 substeps searched, 400 filtered"),
+              std::string::npos);
 }
 
 namespace {

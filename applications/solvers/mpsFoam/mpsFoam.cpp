@@ -113,9 +113,8 @@ void reportEnd(const mps::io::Case& caseDir, const mps::solver::Solver& solver)
 {
     std::cout << "\n";
     solver.timer().report(std::cout);
-    if (const auto* linearSolver = solver.linearSolver())
-        if (const std::string summary = linearSolver->summary(); !summary.empty())
-            std::cout << "\n" << summary << "\n";
+    if (const std::string summary = solver.summary(); !summary.empty())
+        std::cout << "\n" << summary << "\n";
     std::cout << "\nParticles deactivated (left the domain): " << solver.escapedParticles()
               << "\nResults: " << caseDir.root().string() << "/VTK/" << caseDir.name()
               << ".pvd (open in ParaView)\n\nEnd\n" << std::endl;
