@@ -78,13 +78,14 @@ WeaklyCompressibleJandaghianShakibaeinia2020::WeaklyCompressibleJandaghianShakib
               << delta_ << ", courant " << courant_ << ", negative pressure "
               << (clampNegative_ ? "set to 0" : "kept") << " in the momentum equation, shifts "
               << (shiftingInContinuity_ ? "in" : "not in") << " the continuity equation\n"
-              << "    neighbours: "
-              << (verlet_ ? "a search each step with a skin of " + std::to_string(skin) +
-                                " L0, filtered in the later substeps"
-                          : std::string("a search every substep"))
-              << "\n"
-              << "    no pressure Poisson equation and no free-surface condition: the freeSurface "
-                 "model flags particles for shifting, wall pressure and output only"
+              << "    neighbours: ";
+    if (verlet_)
+        std::cout << "a search each step with a skin of " << skin
+                  << " L0, filtered in the later substeps\n";
+    else
+        std::cout << "a search every substep\n";
+    std::cout << "    no pressure Poisson equation and no free-surface condition: the "
+                 "freeSurface model flags particles for shifting, wall pressure and output only"
               << std::endl;
     reportUnused(name(), solution, {"pressure", "collision", "wallRepulsion"});
     reportUnused(name(), flow_.schemes, {"gradient", "positionUpdate"});
