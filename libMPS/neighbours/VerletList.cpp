@@ -7,6 +7,12 @@ namespace mps {
 void VerletList::build(const ParticleSet& particles, scalar radius, NeighbourList& list,
                        bool search)
 {
+    if (skin_ == 0)
+    {
+        cells_.build(particles, radius, list);
+        ++searches_;
+        return;
+    }
     if (search || !candidatesHold(particles, radius))
     {
         cells_.build(particles, radius + skin_, candidates_);

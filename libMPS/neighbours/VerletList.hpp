@@ -3,7 +3,8 @@
 // the candidates within radius + skin, and while no particle has moved more than skin/2 since,
 // every pair within radius is among them, so each later call only filters the candidates at
 // the current positions. For the weakly compressible scheme's substeps, in which a particle
-// moves a small fraction of L0 (docs/method.md, Neighbour search).
+// moves a small fraction of L0 (docs/method.md, Neighbour search). With a skin of 0 every call
+// is a search straight into the list (CellList::build, nothing filtered).
 // Each row keeps its candidates' order (the cell order of the search that found them).
 
 #include "neighbours/CellList.hpp"
@@ -22,6 +23,7 @@ public:
     /// skin/2 since; otherwise the last search's candidates filtered.
     void build(const ParticleSet& particles, scalar radius, NeighbourList& list, bool search);
 
+    scalar skin() const { return skin_; }
     /// How many calls searched and how many filtered.
     label searches() const { return searches_; }
     label filters() const { return filters_; }

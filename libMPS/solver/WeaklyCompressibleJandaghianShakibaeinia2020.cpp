@@ -20,6 +20,16 @@ int lineOf(const io::Dictionary& dict, const std::string& keyword)
 {
     return dict.found(keyword) ? dict.entry(keyword).line : dict.line();
 }
+
+/// neighbourSkin of weaklyCompressibleCoeffs, in L0 (0: a search every substep).
+scalar neighbourSkin(const io::Dictionary& dict)
+{
+    const scalar skin = dict.getOrDefault<scalar>("neighbourSkin", 0.0);
+    if (skin < 0)
+        dict.fatal("neighbourSkin must be 0 (a search every substep) or positive (in L0)",
+                   lineOf(dict, "neighbourSkin"));
+    return skin;
+}
 } // namespace
 
 scalar WeaklyCompressibleJandaghianShakibaeinia2020::taitPressure(scalar rho, scalar rho0,
@@ -36,7 +46,9 @@ scalar WeaklyCompressibleJandaghianShakibaeinia2020::taitDensity(scalar p, scala
 
 WeaklyCompressibleJandaghianShakibaeinia2020::WeaklyCompressibleJandaghianShakibaeinia2020(
     const io::Dictionary& parent, const io::Dictionary& solution, FlowState& flow)
-    : flow_(flow)
+    : flow_(flow), neighbourSearch_(flow.properties.dimension,
+                                    neighbourSkin(io::coeffsDict(parent, "weaklyCompressible")) *
+                                        flow.properties.L0)
 {
     if (flow_.movingWalls.hasBodies())
         throw FatalError("floating bodies (constant/motionProperties) move with pressureScheme "
@@ -56,13 +68,6 @@ WeaklyCompressibleJandaghianShakibaeinia2020::WeaklyCompressibleJandaghianShakib
     clampNegative_ = dict.getOrDefault<bool>("clampNegative", true);
     alpha_ = dict.getOrDefault<scalar>("artificialViscosity", 0.0);
     shiftingInContinuity_ = dict.getOrDefault<bool>("shiftingInContinuity", false);
-    const scalar skin = dict.getOrDefault<scalar>("neighbourSkin", 0.0);
-    if (skin < 0)
-        dict.fatal("neighbourSkin must be 0 (a search every substep) or positive (in L0)",
-                   lineOf(dict, "neighbourSkin"));
-    if (skin > 0)
-        verlet_ = std::make_unique<VerletList>(flow_.properties.dimension,
-                                               skin * flow_.properties.L0);
     extrapolatedWalls_ =
         dict.getWordOrDefault("wallParticles", {"continuity", "extrapolated"}, "continuity") ==
         "extrapolated";
@@ -79,8 +84,9 @@ WeaklyCompressibleJandaghianShakibaeinia2020::WeaklyCompressibleJandaghianShakib
               << (clampNegative_ ? "set to 0" : "kept") << " in the momentum equation, shifts "
               << (shiftingInContinuity_ ? "in" : "not in") << " the continuity equation\n"
               << "    neighbours: ";
-    if (verlet_)
-        std::cout << "a search each step with a skin of " << skin
+    if (neighbourSearch_.skin() > 0)
+        std::cout << "a search each step with a skin of "
+                  << neighbourSearch_.skin() / flow_.properties.L0
                   << " L0, filtered in the later substeps\n";
     else
         std::cout << "a search every substep\n";
@@ -202,13 +208,13 @@ void WeaklyCompressibleJandaghianShakibaeinia2020::substep(scalar h, scalar t, b
     if (flow_.parallel) flow_.checkHaloMargin(positionStart_);
 }
 
-// With a skin, the step's first substep searches (the Solver may have reordered or, in
-// parallel, migrated the particles before it) and the later ones filter its candidates
+// The step's first substep searches (the Solver may have reordered or, in parallel, migrated
+// the particles before it); with a skin the later ones filter its candidates
 void WeaklyCompressibleJandaghianShakibaeinia2020::findNeighbours(bool firstSubstep)
 {
-    if (!verlet_) return flow_.findNeighbours();
     PhaseTimer::Scope scope(flow_.timer, "neighbour search");
-    verlet_->build(flow_.particles, flow_.kernel.maxRadius(), flow_.neighbours, firstSubstep);
+    neighbourSearch_.build(flow_.particles, flow_.kernel.maxRadius(), flow_.neighbours,
+                           firstSubstep);
     flow_.kernel.weigh(flow_.neighbours, flow_.weights);
 }
 
@@ -363,9 +369,9 @@ void WeaklyCompressibleJandaghianShakibaeinia2020::move(scalar h)
 
 std::string WeaklyCompressibleJandaghianShakibaeinia2020::summary() const
 {
-    if (!verlet_) return {};
-    return "Neighbour lists (neighbourSkin): " + std::to_string(verlet_->searches()) +
-           " substeps searched, " + std::to_string(verlet_->filters()) +
+    if (neighbourSearch_.skin() == 0) return {};
+    return "Neighbour lists (neighbourSkin): " + std::to_string(neighbourSearch_.searches()) +
+           " substeps searched, " + std::to_string(neighbourSearch_.filters()) +
            " filtered the last search's candidates";
 }
 

@@ -35,7 +35,7 @@
 // dummies' (Adami et al. 2012, eq. 27) instead of their own density's; shiftingInContinuity yes
 // takes the shifts dr into the density, rho_i <- rho_i (1 - <div dr>_i); neighbourSkin s > 0
 // (in L0) searches once a step for the candidates within re + s L0 and filters them in the
-// later substeps (neighbours/VerletList.hpp). docs/method.md has the choices and their
+// later substeps (neighbours/VerletList.hpp; s = 0: a search every substep). docs/method.md has the choices and their
 // measured results.
 // The density is the particles' field rho (ParticleSet::density): written with each time and
 // read back on a restart, so that a restarted run continues bit for bit; a start time without
@@ -74,8 +74,6 @@ public:
     /// ceil(dt / (courant L0 / c0)): the substeps of a step dt.
     label substeps(scalar dt) const;
     scalar soundSpeed() const { return c0_; }
-    /// rho of every particle (that of the dummy particles is not used).
-    const scalarField& density() const { return flow_.particles.density; }
 
 private:
     void initialWallPressure();
@@ -100,7 +98,7 @@ private:
     bool extrapolatedWalls_ = false; ///< wall particles: extrapolated pressure, not continuity
     bool shiftingInContinuity_ = false; ///< the shifts' divergence changes the density
     vectorField shift_; ///< positions before the shifting, then the shifts
-    std::unique_ptr<VerletList> verlet_; ///< with neighbourSkin > 0
+    VerletList neighbourSearch_; ///< a search every substep, or with neighbourSkin one a step
     vectorField positionStart_; ///< parallel: where the step started (the halo's margin)
     scalarField divergence_, diffusion_;
     vectorField acceleration_;

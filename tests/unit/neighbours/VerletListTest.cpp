@@ -104,3 +104,22 @@ TEST(VerletList, aParticleDeactivatedSinceTheSearchIsNobodysNeighbour)
     EXPECT_EQ(list.begin(fluid), list.end(fluid));
     EXPECT_EQ(verlet.filters(), 1);
 }
+
+// Without a skin every call is the cell list's search, in its order.
+TEST(VerletList, withoutASkinEveryCallIsTheCellListsSearch)
+{
+    std::mt19937 random(3);
+    ParticleSet p = randomParticles(random, 500);
+    VerletList verlet(2, 0);
+    NeighbourList list, expected;
+    for (int call = 0; call < 2; ++call)
+    {
+        verlet.build(p, 0.05, list, false);
+        CellList(2).build(p, 0.05, expected);
+        EXPECT_EQ(list.offset, expected.offset);
+        EXPECT_EQ(list.index, expected.index);
+        EXPECT_EQ(list.distance, expected.distance);
+    }
+    EXPECT_EQ(verlet.searches(), 2);
+    EXPECT_EQ(verlet.filters(), 0);
+}

@@ -200,7 +200,7 @@ TEST(WeaklyCompressible, substepsAreTheCourantLimitOfTheSoundSpeed)
     for (std::size_t i = 0; i < s.particles().size(); ++i)
     {
         if (!s.particles().hasPressure(i)) continue;
-        EXPECT_NEAR(WC::taitPressure(wc->density()[i], rho0, 20, 7), s.particles().pressure[i],
+        EXPECT_NEAR(WC::taitPressure(s.particles().density[i], rho0, 20, 7), s.particles().pressure[i],
                     1e-9 * (1 + s.particles().pressure[i]));
     }
 }
@@ -348,7 +348,7 @@ TEST(WeaklyCompressible3D, oneSubstepOfAColumnAtRestBalancesGravityBelowTheSurfa
         if (!p.hasPressure(i)) continue;
         EXPECT_NEAR(p.pressure[i], hydrostatic(p.position[i]), 1e-9 * rho0 * g * H)
             << p.position[i].transpose();
-        EXPECT_NEAR(wc->density()[i], WC::taitDensity(hydrostatic(p.position[i]), rho0, c0, 7),
+        EXPECT_NEAR(p.density[i], WC::taitDensity(hydrostatic(p.position[i]), rho0, c0, 7),
                     1e-9)
             << p.position[i].transpose();
     }
